@@ -65,6 +65,20 @@ pub fn load(req: &ModelRequest) -> (Library, Result<ClassId, Vec<Diagnostic>>) {
     if let Some(c) = bundled_components() {
         lib.add_path(&c);
     }
+    // As in Dymola, the model file's own folder is searched last: a model can use the
+    // classes of its sibling files (models/ShimmyLqr.mo extends models/ShimmyStringTyre.mo)
+    // without --lib. A package's package.mo is loaded as its package instead.
+    let is_package_file = req.file.file_name().is_some_and(|n| n == "package.mo");
+    if let Some(dir) = req.file.parent().filter(|_| !is_package_file) {
+        let dir = if dir.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            dir
+        };
+        if dir.is_dir() && !dir.join("package.mo").is_file() {
+            lib.add_path(dir);
+        }
+    }
     if !req.file.exists() {
         let d = Diagnostic::new(Code::Io, format!("no such file: `{}`", req.file.display()))
             .with_help("check the path; model files end in `.mo`");

@@ -211,11 +211,16 @@ pub(crate) fn solve(what: &str, m: &Mat<f64>, rhs: &Mat<f64>) -> Result<Mat<f64>
     Ok(x)
 }
 
+/// Eigenvalues of `m`, balanced first: faer's solver does not balance, and on a badly
+/// scaled matrix (a hydraulic gear: 1e9 Pa/rad next to 1e-4 m2) it loses digits that
+/// LAPACK's `geev` keeps (5e-5 relative on a shimmy pair, seen in tests/shimmy_study.rs).
 pub(crate) fn eigenvalues_of(what: &str, m: &Mat<f64>) -> Result<Vec<c64>> {
     if m.nrows() == 0 {
         return Ok(Vec::new());
     }
-    m.eigenvalues()
+    let (balanced, _) = balance(m);
+    balanced
+        .eigenvalues()
         .map_err(|_| no_convergence(&format!("eigenvalue solver on {what}")))
 }
 

@@ -259,12 +259,14 @@ impl<'a> Flattener<'a> {
                 cur = cur.children.entry(part.to_string()).or_default();
                 cur.span = Some(o.value.span);
             }
+            // Not `each`: an array value (`--param lqr.K=[1, 2]`) is split over the
+            // elements of an array parameter, and a scalar still applies to every element
+            // (`translate_binding` broadcasts scalars).
             cur.binding = Some(Binding {
                 expr: o.value.clone(),
                 scope,
                 index: vec![],
             });
-            cur.each = true;
         }
         Ok(root)
     }
@@ -602,8 +604,8 @@ impl<'a> Flattener<'a> {
         }
         let ty = self.resolve_type(decl.class, &comp.type_spec)?;
         let mut dims = Vec::new();
-        for d in &comp.dims {
-            dims.push(self.eval_dim(d, scope, &decl.modifier)?);
+        for (position, d) in comp.dims.iter().enumerate() {
+            dims.push(self.eval_dim(d, position, scope, &decl.modifier)?);
         }
         dims.extend(ty.dims.iter().copied());
         let m = modifier::merge(&decl.modifier, &ty.modifier, &comp.name.name)?;
@@ -744,8 +746,9 @@ impl<'a> Flattener<'a> {
             instance: None,
             class: scope,
         };
-        for d in &spec.dims {
-            info.dims.push(self.eval_dim(d, lex, &Mod::default())?);
+        for (position, d) in spec.dims.iter().enumerate() {
+            info.dims
+                .push(self.eval_dim(d, position, lex, &Mod::default())?);
         }
         let mut name = spec.name.clone();
         let mut scope = scope;
@@ -787,8 +790,9 @@ impl<'a> Flattener<'a> {
                         instance: None,
                         class: parent,
                     };
-                    for d in &s.base.dims {
-                        info.dims.push(self.eval_dim(d, lex, &Mod::default())?);
+                    for (position, d) in s.base.dims.iter().enumerate() {
+                        info.dims
+                            .push(self.eval_dim(d, position, lex, &Mod::default())?);
                     }
                     name = s.base.name.clone();
                     scope = parent;
@@ -848,14 +852,21 @@ impl<'a> Flattener<'a> {
         .at(spec.span))
     }
 
-    /// Evaluate an array dimension to a size (`:` takes the size from the binding).
-    fn eval_dim(&mut self, d: &ast::Subscript, scope: Scope, m: &Mod) -> Result<usize, Diagnostic> {
+    /// Evaluate the array dimension at `position` (0-based) to a size; `:` takes the size
+    /// of that dimension from the binding (`K[:, :] = [1, 2, 3]` is 1 x 3).
+    fn eval_dim(
+        &mut self,
+        d: &ast::Subscript,
+        position: usize,
+        scope: Scope,
+        m: &Mod,
+    ) -> Result<usize, Diagnostic> {
         match d {
             ast::Subscript::Colon(span) => {
                 if let Some(b) = &m.binding {
                     let v = self.translate(&b.expr, b.scope, &[])?;
-                    if let Some(first) = v.dims().first() {
-                        return Ok(*first);
+                    if let Some(n) = v.dims().get(position) {
+                        return Ok(*n);
                     }
                 }
                 Err(unsupported(

@@ -299,6 +299,7 @@ impl Dae {
         })?;
 
         // Layout of y.
+        let velocity_names = velocity_names(&m, &split.unknowns);
         let mut y_of_node: Vec<Option<usize>> = vec![None; st.vars.len()];
         let mut y = Vec::new();
         let mut antideriv = vec![None; st.vars.len()];
@@ -314,7 +315,10 @@ impl Dae {
             }
             let var = split.unknowns[u];
             let differential = st.der_of[j].is_some_and(|d| !selection.dummy[d]);
-            let name = derivative_name(&m.variables[var].name, k);
+            let name = match (k, velocity_names.get(&var)) {
+                (1, Some(&v)) => m.variables[v].name.clone(),
+                _ => derivative_name(&m.variables[var].name, k),
+            };
             y_of_node[j] = Some(y.len());
             y.push(YEntry {
                 var,
@@ -639,6 +643,43 @@ fn der_leaves_to_nodes(
         });
     }
     Ok(g.substitute(e, &mut |leaf| nodes.get(&leaf).copied()))
+}
+
+/// For each unknown x with an equation `v = der(x)` (or `der(x) = v`) of an unknown v, the
+/// v to name the entry `der(x)` by when it becomes a state: `inertia.w` reads better than
+/// `der(damper.phi_rel)`, and is a variable that `--outputs` and the CSV know. Among several
+/// such v the one with the strongest stateSelect, then a fixed start, then the first wins.
+fn velocity_names(m: &FlatModel, unknowns: &[VarId]) -> HashMap<VarId, VarId> {
+    let unknown: std::collections::HashSet<VarId> = unknowns.iter().copied().collect();
+    let rank = |v: VarId| {
+        let var = &m.variables[v];
+        (var.state_select as i32, var.fixed == Some(true))
+    };
+    let mut out: HashMap<VarId, VarId> = HashMap::new();
+    for eq in &m.equations {
+        let Equation::Equal { lhs, rhs, .. } = eq else {
+            continue;
+        };
+        let pair = match (lhs, rhs) {
+            (Expr::Var(v), Expr::Builtin(flat::Builtin::Der, args))
+            | (Expr::Builtin(flat::Builtin::Der, args), Expr::Var(v)) => match args.as_slice() {
+                [Expr::Var(x)] => Some((*x, *v)),
+                _ => None,
+            },
+            _ => None,
+        };
+        let Some((x, v)) = pair else { continue };
+        if !unknown.contains(&v) || !unknown.contains(&x) || v == x {
+            continue;
+        }
+        match out.get(&x) {
+            Some(&old) if rank(old) >= rank(v) => {}
+            _ => {
+                out.insert(x, v);
+            }
+        }
+    }
+    out
 }
 
 /// `x`, `der(x)`, `der(der(x))`.

@@ -10,8 +10,12 @@ model LinearRelaxationTyre
   parameter Real C_Ma(unit = "N.m/rad") = -2*9000 "Aligning stiffness, dM_z/dalpha (< 0: aligning; -C_Ma/C_Fa is the pneumatic trail)";
   parameter SI.Angle alpha_0 = 0 "Initial slip angle";
 
+  SI.Angle alpha_s "Relaxed slip against the undisturbed ground track (alpha without the lateral shift)";
 equation
-  sigma/V*der(alpha) + alpha = alpha_kin;
+  // Relaxation against the ground track; a lateral shift of the track adds y_shift/sigma
+  // to the slip (y_shift = 0 unless use_lateral_shift, see Interfaces.PartialCasterTyre)
+  alpha = alpha_s + y_shift/sigma;
+  sigma/V*der(alpha_s) + alpha = alpha_kin;
   F_y = C_Fa*alpha;
   M_z = C_Ma*alpha;
 

@@ -39,10 +39,14 @@ model MagicFormulaTyre
   SI.Angle alpha_r "Shifted slip angle of the residual moment, alpha + S_Hf";
   SI.Torque M_zr "Residual aligning moment";
 
+  SI.Angle alpha_s "Relaxed slip against the undisturbed ground track (alpha without the lateral shift)";
 equation
   assert(F_z > 0 and D_y > 0, "Oleo.Tyres.MagicFormulaTyre: needs F_z > 0 and a positive peak factor D_y = mu_y F_z");
   // First-order relaxation of the slip angle (relaxation length sigma)
-  sigma/V*der(alpha) + alpha = alpha_kin;
+  // Relaxation against the ground track; a lateral shift of the track adds y_shift/sigma
+  // to the slip (y_shift = 0 unless use_lateral_shift, see Interfaces.PartialCasterTyre)
+  alpha = alpha_s + y_shift/sigma;
+  sigma/V*der(alpha_s) + alpha = alpha_kin;
   // Lateral force
   alpha_y = alpha + S_Hy;
   E_y = E_y0*(1 - coefficients.pEy3*noEvent(sign(alpha_y)));

@@ -12,12 +12,16 @@ model StringTyre
   parameter SI.Angle alpha_g = 10*Modelica.Constants.pi/180 "Limit angle of the self-aligning moment: M_z = 0 for |alpha| >= alpha_g";
   parameter SI.Length y_0 = 0 "Initial lateral deflection of the leading contact point";
 
-  SI.Length y(start = y_0, fixed = true) "Lateral deflection of the tyre's leading contact point from the wheel plane";
+  SI.Length y(start = y_0, fixed = true)
+    "Lateral deflection of the tyre's leading contact point from the wheel plane, against the undisturbed ground track";
+  SI.Length y_l "Deflection of the leading contact point including the track's lateral shift, y + y_shift";
 
 equation
   // Stretched string, straight-tangent approximation (thesis eq. 2.7)
-  der(y) + V/sigma*y = V*psi + (e - a)*omega;
-  alpha = y/sigma;
+  // with the ground track shifted sideways by y_shift (0 unless use_lateral_shift)
+  y_l = y + y_shift;
+  der(y) + V/sigma*y_l = V*psi + (e - a)*omega;
+  alpha = y_l/sigma;
   // Side force: linear up to zeta, saturated beyond (eq. 2.3 with its level corrected to zeta)
   F_y = c_Fa*F_z*smooth(0, noEvent(if alpha > zeta then zeta elseif alpha < -zeta then -zeta else alpha));
   // Self-aligning moment: a sine arch vanishing beyond alpha_g (eq. 2.4 with its limit corrected to alpha_g)
@@ -29,8 +33,9 @@ the same laws as <code>models/ShimmySomieski.mo</code>): a massless stretched st
 contact length 2a in the straight-tangent approximation (von Schlippe). State: y, the lateral
 deflection of the leading contact point from the wheel plane. Units SI, angles in rad.</p>
 <pre>
-  der(y) + (V/sigma) y = V psi + (e - a) der(psi)                              (2.7)
-  alpha = y / sigma
+  der(y) + (V/sigma) y_l = V psi + (e - a) der(psi)                            (2.7)
+  y_l   = y + y_shift      (y_shift: the track's lateral shift, 0 by default)
+  alpha = y_l / sigma
   F_y   = c_Fa F_z clamp(alpha, -zeta, zeta)                                    (2.3)
   M_z   = c_Ma F_z (alpha_g/pi) sin(pi alpha/alpha_g)   for |alpha| &lt; alpha_g
         = 0                                             for |alpha| &gt;= alpha_g  (2.4)

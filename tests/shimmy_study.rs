@@ -1,0 +1,480 @@
+//! The shimmy study's models (issue 6): the lateral-shift pulse, the closed loops with LQR
+//! and PID, and the hydraulic steering unit on the gear.
+//!
+//! References, all independent of oleo's pipeline:
+//! - the pulse response against a fixed-step RK4 of Somieski's equations written out here
+//!   (thesis eqs. 2.1-2.7 with the corrections of models/ShimmySomieski.mo);
+//! - the linearisation against thesis eq. 2.13 derived by hand, and the LQR gain in
+//!   models/ShimmyLqr.mo against the Riccati solution for that hand-derived matrix;
+//! - the closed loops' decay against the eigenvalues of the hand-derived closed loop;
+//! - the steering unit's oil-column stiffness against a hand-derived 5-state matrix.
+
+mod components_common;
+
+use components_common::{check, root, simulate, Memory, Run};
+use faer::Mat;
+use oleo::control::{eigenvalues, lqr_for, StateSpace, Weights};
+use oleo::driver::{flatten_request, ModelRequest};
+use oleo::linearize::{linearize, Linearization};
+use oleo::solve::simulate::Simulation;
+
+/// Table 2.1 with the study's spring rate c = -1e5 N.m/rad (the value the thesis's Fig. 2.5
+/// needs; see models/ShimmySomieski.mo).
+struct Gear {
+    a: f64,
+    e: f64,
+    i_z: f64,
+    f_z: f64,
+    c: f64,
+    k: f64,
+    c_fa: f64,
+    c_ma: f64,
+    kappa: f64,
+    sigma: f64,
+    alpha_g: f64,
+    zeta: f64,
+    v: f64,
+}
+
+impl Gear {
+    fn study(v: f64) -> Gear {
+        let (a, c_fa, f_z) = (0.1, 20.0, 9000.0);
+        Gear {
+            a,
+            e: 0.1,
+            i_z: 1.0,
+            f_z,
+            c: -1e5,
+            k: -40.0,
+            c_fa,
+            c_ma: -2.0,
+            kappa: -0.15 * a * a * c_fa * f_z,
+            sigma: 0.3,
+            alpha_g: 10f64.to_radians(),
+            zeta: 5f64.to_radians(),
+            v,
+        }
+    }
+
+    /// d/dt (psi, omega, y) of Somieski's nonlinear gear with torque u and the ground
+    /// track shifted sideways by `shift` under the leading contact point.
+    fn rhs(&self, x: [f64; 3], u: f64, shift: f64) -> [f64; 3] {
+        let [psi, omega, y] = x;
+        let y_l = y + shift;
+        let alpha = y_l / self.sigma;
+        let f_y = self.c_fa * self.f_z * alpha.clamp(-self.zeta, self.zeta);
+        let m_z = if alpha.abs() < self.alpha_g {
+            self.c_ma * self.f_z * self.alpha_g / std::f64::consts::PI
+                * (std::f64::consts::PI * alpha / self.alpha_g).sin()
+        } else {
+            0.0
+        };
+        let moment =
+            self.c * psi + self.k * omega + (m_z - self.e * f_y) + self.kappa / self.v * omega + u;
+        [
+            omega,
+            moment / self.i_z,
+            self.v * psi + (self.e - self.a) * omega - self.v / self.sigma * y_l,
+        ]
+    }
+
+    /// Thesis eq. 2.13 in the state order (psi, y, omega) that oleo chooses for the
+    /// component model (damper.phi_rel, tyre.y, damper.w_rel); input u.
+    fn linear(&self) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+        let tyre = self.f_z * (self.c_ma - self.e * self.c_fa) / (self.sigma * self.i_z);
+        let a = vec![
+            vec![0.0, 0.0, 1.0],
+            vec![self.v, -self.v / self.sigma, self.e - self.a],
+            vec![
+                self.c / self.i_z,
+                tyre,
+                (self.k + self.kappa / self.v) / self.i_z,
+            ],
+        ];
+        let b = vec![vec![0.0], vec![0.0], vec![1.0 / self.i_z]];
+        (a, b)
+    }
+}
+
+fn request(file: &str, model: Option<&str>, params: &[&str]) -> ModelRequest {
+    ModelRequest {
+        file: root().join(file),
+        model: model.map(str::to_string),
+        params: params.iter().map(|s| s.to_string()).collect(),
+        ignore_env: true,
+        ..Default::default()
+    }
+}
+
+/// Linearise at the consistent initial point.
+fn lin_at_start(
+    file: &str,
+    model: Option<&str>,
+    params: &[&str],
+    inputs: &[&str],
+    outputs: &[&str],
+) -> Linearization {
+    let (lib, flat) = flatten_request(&request(file, model, params));
+    let show = |e: Vec<oleo::diagnostics::Diagnostic>| {
+        e.iter()
+            .map(|d| d.render_plain(&lib.sources))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let flat = flat.unwrap_or_else(|e| panic!("{}", show(e)));
+    let mut sim = Simulation::new(&flat).unwrap_or_else(|e| panic!("{}", show(e)));
+    let op = sim
+        .initialize(0.0)
+        .unwrap_or_else(|e| panic!("{}", show(e)));
+    let ins: Vec<String> = inputs.iter().map(|s| s.to_string()).collect();
+    let outs: Vec<String> = outputs.iter().map(|s| s.to_string()).collect();
+    linearize(&mut sim.dae, &op, &ins, &outs).unwrap_or_else(|e| panic!("{}", show(e)))
+}
+
+fn mat(rows: &[Vec<f64>]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
+}
+
+/// Largest |x| of a column over [t0, t1].
+fn amplitude(run: &Memory, name: &str, t0: f64, t1: f64) -> f64 {
+    run.time
+        .iter()
+        .zip(run.col(name))
+        .filter(|(t, _)| **t >= t0 && **t <= t1)
+        .fold(0.0f64, |m, (_, x)| m.max(x.abs()))
+}
+
+/// Every eigenvalue of `want` has one of `got` within `rel` of its modulus.
+fn assert_eigenvalues_contained(label: &str, got: &[faer::c64], want: &[faer::c64], rel: f64) {
+    for w in want {
+        let best = got
+            .iter()
+            .map(|g| ((g.re - w.re).powi(2) + (g.im - w.im).powi(2)).sqrt())
+            .fold(f64::INFINITY, f64::min);
+        let scale = (w.re * w.re + w.im * w.im).sqrt().max(1.0);
+        println!("{label}: {:.6} {:+.6}i, nearest at {best:.3e}", w.re, w.im);
+        assert!(
+            best <= rel * scale,
+            "{label}: no eigenvalue near {} {:+}i (nearest {best:.3e}; got {got:?})",
+            w.re,
+            w.im
+        );
+    }
+}
+
+#[test]
+fn pulse_response_matches_rk4_of_somieskis_equations() {
+    // Pulse of 10 mm from 0.05 s to 0.06 s at V = 100 m/s (in the unstable range): the
+    // first 0.3 s, while the response grows through the tyre's linear range and kinks.
+    let run = simulate(
+        "models/ShimmyPulse.mo",
+        Run {
+            params: &["c=-1e5"],
+            stop: Some(0.3),
+            interval: Some(5e-4),
+            tolerance: Some(1e-10),
+            ..Default::default()
+        },
+    );
+    let gear = Gear::study(100.0);
+    let shift = |t: f64| if (0.05..0.06).contains(&t) { 0.01 } else { 0.0 };
+    // RK4 with 1e-6 s steps; the pulse edges fall on step boundaries, so the shift is
+    // constant within every step.
+    let h = 1e-6;
+    let mut x = [0.0; 3];
+    let mut reference = vec![(0.0, x)];
+    for n in 0..300_000usize {
+        let t = n as f64 * h;
+        let s = shift(t + 0.5 * h);
+        let k1 = gear.rhs(x, 0.0, s);
+        let step =
+            |x: [f64; 3], k: [f64; 3], f: f64| [x[0] + f * k[0], x[1] + f * k[1], x[2] + f * k[2]];
+        let k2 = gear.rhs(step(x, k1, 0.5 * h), 0.0, s);
+        let k3 = gear.rhs(step(x, k2, 0.5 * h), 0.0, s);
+        let k4 = gear.rhs(step(x, k3, h), 0.0, s);
+        for i in 0..3 {
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if (n + 1) % 500 == 0 {
+            reference.push(((n + 1) as f64 * h, x));
+        }
+    }
+    let psi = run.col("inertia.phi");
+    let peak = reference.iter().fold(0.0f64, |m, (_, x)| m.max(x[0].abs()));
+    let mut err = 0.0f64;
+    for (t, x) in &reference {
+        let k = run
+            .time
+            .iter()
+            .position(|s| (s - t).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no output row at t = {t}"));
+        err = err.max((psi[k] - x[0]).abs());
+    }
+    println!("peak yaw {:.3} deg", peak.to_degrees());
+    // RK4's error at h = 1e-6 is below 1e-10 rad here; IDA at rtol 1e-10 stays within
+    // 1e-6 of the peak.
+    check(
+        "ShimmyPulse psi vs RK4 (relative to the peak)",
+        err / peak,
+        1e-6,
+    );
+}
+
+#[test]
+fn linearisation_and_lqr_gain_match_the_hand_derived_gear() {
+    let gear = Gear::study(100.0);
+    let (a, b) = gear.linear();
+    let l = lin_at_start("models/ShimmyPulse.mo", None, &["c=-1e5"], &["u"], &[]);
+    assert_eq!(
+        l.states,
+        ["damper.phi_rel", "tyre.y", "damper.w_rel"],
+        "models/ShimmyLqr.mo feeds back the states in this order"
+    );
+    for (i, (row, want)) in l.a.iter().zip(&a).enumerate() {
+        for (j, (x, w)) in row.iter().zip(want).enumerate() {
+            assert!(
+                (x - w).abs() <= 1e-9 * w.abs().max(1.0),
+                "A[{i}][{j}] = {x}, eq. 2.13 gives {w}"
+            );
+        }
+    }
+    for (row, want) in l.b.iter().zip(&b) {
+        assert!((row[0] - want[0]).abs() < 1e-12);
+    }
+    // The gear's default K in models/ShimmyLqr.mo is the q = 1000, r = 1 LQR gain.
+    let ss = StateSpace::from_rows(
+        &a,
+        &b,
+        &[vec![1.0, 0.0, 0.0]],
+        &[vec![0.0]],
+        l.states.clone(),
+        vec!["u".into()],
+        vec!["psi".into()],
+    )
+    .expect("state space");
+    let k = lqr_for(&ss, &Weights::Scalar { q: 1000.0, r: 1.0 })
+        .expect("lqr")
+        .k;
+    let (lib, flat) = flatten_request(&request("models/ShimmyLqr.mo", None, &[]));
+    let flat = flat.unwrap_or_else(|e| {
+        panic!(
+            "{}",
+            e.iter()
+                .map(|d| d.render_plain(&lib.sources))
+                .collect::<Vec<_>>()
+                .join("\n")
+        )
+    });
+    for j in 0..3 {
+        let name = format!("K[1,{}]", j + 1);
+        let v = flat
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .and_then(|v| v.value.as_ref())
+            .and_then(|v| v.as_f64())
+            .unwrap_or_else(|| panic!("no value for {name}"));
+        let rel = (v - k[(0, j)]).abs() / k[(0, j)].abs();
+        println!("{name} = {v}, Riccati of eq. 2.13: {}", k[(0, j)]);
+        assert!(rel < 1e-9, "{name}: {v} vs {} ({rel:.2e})", k[(0, j)]);
+    }
+}
+
+#[test]
+fn closed_loops_suppress_the_limit_cycle_of_the_open_loop() {
+    let open = simulate(
+        "models/ShimmyPulse.mo",
+        Run {
+            params: &["c=-1e5"],
+            stop: Some(1.0),
+            interval: Some(2.5e-4),
+            ..Default::default()
+        },
+    );
+    let open_amp = amplitude(&open, "inertia.phi", 0.8, 1.0);
+    println!("open loop: {:.3} deg over 0.8-1 s", open_amp.to_degrees());
+    assert!(
+        open_amp > 5f64.to_radians(),
+        "the open loop at 100 m/s should be in its limit cycle (about 8 deg), got {:.3} deg",
+        open_amp.to_degrees()
+    );
+    let closed = |file: &str, params: &[&str]| {
+        simulate(
+            file,
+            Run {
+                params,
+                stop: Some(1.0),
+                interval: Some(2.5e-4),
+                ..Default::default()
+            },
+        )
+    };
+    for (label, file, params) in [
+        ("LQR (q = 1000)", "models/ShimmyLqr.mo", &[][..]),
+        ("PID with low-pass", "models/ShimmyPid.mo", &[][..]),
+        (
+            "PD with low-pass",
+            "models/ShimmyPid.mo",
+            &["with_I=false"][..],
+        ),
+    ] {
+        let run = closed(file, params);
+        let amp = amplitude(&run, "psi", 0.8, 1.0);
+        let peak = amplitude(&run, "psi", 0.0, 1.0);
+        println!(
+            "{label}: peak {:.4} deg, {:.3e} deg over 0.8-1 s",
+            peak.to_degrees(),
+            amp.to_degrees()
+        );
+        assert!(
+            amp < 1e-4 * open_amp,
+            "{label}: {amp:.3e} rad left over 0.8-1 s, open loop {open_amp:.3e}"
+        );
+        assert!(peak < 0.2 * open_amp, "{label}: peak {peak:.3e} rad");
+    }
+    // PI alone cannot remove the shimmy (thesis Fig. 5.1).
+    let pi = closed("models/ShimmyPid.mo", &["with_D=false", "kp=5e3", "Ti=0.1"]);
+    let pi_amp = amplitude(&pi, "psi", 0.8, 1.0);
+    println!("PI: {:.3} deg over 0.8-1 s", pi_amp.to_degrees());
+    assert!(pi_amp > 0.5 * open_amp, "PI: {pi_amp:.3e} rad");
+}
+
+#[test]
+fn lqr_closed_loop_decays_at_the_hand_derived_rate() {
+    // Small pulse (1 mm): the closed loop stays in the tyre's linear range, so the
+    // envelope decays with the slowest eigenvalue of A - B K of eq. 2.13.
+    let gear = Gear::study(100.0);
+    let (a, b) = gear.linear();
+    let ss = StateSpace::from_rows(
+        &a,
+        &b,
+        &[vec![1.0, 0.0, 0.0]],
+        &[vec![0.0]],
+        vec!["psi".into(), "y".into(), "omega".into()],
+        vec!["u".into()],
+        vec!["psi".into()],
+    )
+    .expect("state space");
+    let lqr = lqr_for(&ss, &Weights::Scalar { q: 1000.0, r: 1.0 }).expect("lqr");
+    let slowest = lqr
+        .closed_loop_eigenvalues
+        .iter()
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let run = simulate(
+        "models/ShimmyLqr.mo",
+        Run {
+            params: &["gear.shift=0.001"],
+            stop: Some(0.5),
+            interval: Some(1e-4),
+            tolerance: Some(1e-9),
+            ..Default::default()
+        },
+    );
+    let a1 = amplitude(&run, "psi", 0.2, 0.25);
+    let a2 = amplitude(&run, "psi", 0.4, 0.45);
+    let rate = (a2 / a1).ln() / 0.2;
+    println!("decay {rate:.4} 1/s, slowest closed-loop eigenvalue {slowest:.4} 1/s");
+    check(
+        "LQR envelope decay rate vs max Re eig(A - B K) (relative)",
+        ((rate - slowest) / slowest).abs(),
+        0.02,
+    );
+    // And the closed loop's linearisation has those eigenvalues.
+    let l = lin_at_start("models/ShimmyLqr.mo", None, &[], &["d"], &["psi"]);
+    let got = eigenvalues(&mat(&l.a)).expect("eigenvalues");
+    assert_eigenvalues_contained(
+        "ShimmyLqr closed loop",
+        &got,
+        &lqr.closed_loop_eigenvalues,
+        1e-6,
+    );
+}
+
+#[test]
+fn steering_unit_adds_the_oil_column_stiffness_to_the_pivot() {
+    // Servo gains 0: the valve stays centred (closed centre) and, without its clearance
+    // leakage, sealed: the oil columns are springs and the start is an equilibrium.
+    let gear = Gear::study(100.0);
+    let l = lin_at_start(
+        "models/HydraulicSteering.mo",
+        Some("HydraulicSteering.GearWithSteering"),
+        &[
+            "steering.K_x=0",
+            "steering.K_p=0",
+            "steering.valve.G_leak=0",
+        ],
+        &["u"],
+        &[],
+    );
+    println!("states: {:?}", l.states);
+    // Hand-derived: states (psi, omega, y, p_A, p_B); lever x = s0 + r psi; rod force
+    // f = A_A p_A - A_B p_B - p_amb (A_A - A_B) - d v, torque r f; sealed chambers
+    // V/E der(p) = -+ A v.
+    let pi = std::f64::consts::PI;
+    let (r, s0, stroke) = (0.1, 0.1, 0.2);
+    let a_a = pi / 4.0 * 0.04f64.powi(2);
+    let a_b = pi / 4.0 * (0.04f64.powi(2) - 0.02f64.powi(2));
+    let (e_oil, d) = (1.5e9, 1000.0);
+    let v_a = 2e-5 + a_a * s0;
+    let v_b = 2e-5 + a_b * (stroke - s0);
+    let tyre = gear.f_z * (gear.c_ma - gear.e * gear.c_fa) / (gear.sigma * gear.i_z);
+    let a = [
+        [0.0, 1.0, 0.0, 0.0, 0.0],
+        [
+            gear.c / gear.i_z,
+            (gear.k + gear.kappa / gear.v - d * r * r) / gear.i_z,
+            tyre,
+            r * a_a / gear.i_z,
+            -r * a_b / gear.i_z,
+        ],
+        [gear.v, gear.e - gear.a, -gear.v / gear.sigma, 0.0, 0.0],
+        [0.0, -e_oil / v_a * a_a * r, 0.0, 0.0, 0.0],
+        [0.0, e_oil / v_b * a_b * r, 0.0, 0.0, 0.0],
+    ];
+    let want = eigenvalues(&Mat::from_fn(5, 5, |i, j| a[i][j])).expect("eig");
+    let got = eigenvalues(&mat(&l.a)).expect("eig");
+    // The oscillatory pair and the tyre pole (the fifth eigenvalue is 0: a common
+    // pressure change of both chambers that moves nothing).
+    let significant: Vec<faer::c64> = want.into_iter().filter(|w| w.norm() > 1.0).collect();
+    assert_eq!(significant.len(), 3, "{significant:?}");
+    // The same matrix through LAPACK (numpy.linalg.eigvals, which balances first): faer
+    // without balancing was 5e-5 off on this badly scaled matrix.
+    let lapack = [
+        faer::c64::new(-14.066724378598337, 621.7217098909806),
+        faer::c64::new(-14.066724378598337, -621.7217098909806),
+        faer::c64::new(-357.8998845761368, 0.0),
+    ];
+    assert_eigenvalues_contained("hand matrix vs LAPACK", &significant, &lapack, 1e-9);
+    assert_eigenvalues_contained("gear + centred steering cylinder", &got, &significant, 1e-6);
+    let stiffening = r * r * e_oil * (a_a * a_a / v_a + a_b * a_b / v_b);
+    println!("oil-column stiffness about the pivot: {stiffening:.4e} N.m/rad (torsion link 1e5)");
+}
+
+#[test]
+fn steering_unit_in_closed_loop_damps_the_pulse() {
+    // The servo holding psi_ref = 0 removes the shimmy that the gear alone shows at
+    // 100 m/s; with the supply unit charged from rest the same holds after 1.5 s.
+    let steered = simulate(
+        "models/HydraulicSteering.mo",
+        Run {
+            model: Some("HydraulicSteering.GearWithSteering"),
+            ..Default::default()
+        },
+    );
+    let amp = amplitude(&steered, "inertia.phi", 0.3, 0.5);
+    println!("steered gear: {:.4} deg over 0.3-0.5 s", amp.to_degrees());
+    assert!(amp < 0.1f64.to_radians(), "{amp:.3e} rad");
+    let supplied = simulate(
+        "models/HydraulicSteering.mo",
+        Run {
+            model: Some("HydraulicSteering.GearWithSupply"),
+            ..Default::default()
+        },
+    );
+    let p = supplied.at("supply.pressure.p", 1.4);
+    println!("system pressure at 1.4 s: {:.2} bar", p / 1e5);
+    assert!((195e5..215e5).contains(&p), "supply not charged: {p} Pa");
+    let amp = amplitude(&supplied, "inertia.phi", 1.8, 2.0);
+    assert!(amp < 0.1f64.to_radians(), "{amp:.3e} rad");
+}
