@@ -55,6 +55,64 @@ enum Command {
     Lqr(LqrArgs),
     /// Frequency response (magnitude, phase) and stability margins of a linearisation.
     Bode(BodeArgs),
+    /// Overlay curves from CSV files (results, bode, sweep, spectrum) on stacked panels.
+    Plot(PlotArgs),
+    /// Amplitude spectrum (Hann window) of one column of a results CSV, and its peak.
+    Spectrum(SpectrumArgs),
+}
+
+#[derive(Args)]
+struct PlotArgs {
+    /// Curves: FILE:COLUMN[*FACTOR][=LABEL][@PANEL]. FACTOR scales y (`*57.2958` for rad to
+    /// deg); LABEL is the legend text (default FILE-stem:COLUMN); PANEL counts from 1 at
+    /// the top (default 1). Each curve uses its own file's x column.
+    #[arg(required = true, value_name = "SPEC")]
+    specs: Vec<String>,
+    /// The figure (.svg or .png).
+    #[arg(long, short)]
+    out: PathBuf,
+    /// Title above the panels.
+    #[arg(long)]
+    title: Option<String>,
+    /// The x column of every file (default: each file's first column).
+    #[arg(long, value_name = "COLUMN")]
+    x: Option<String>,
+    /// Label of the x axis (default: the x column's name), under the bottom panel.
+    #[arg(long)]
+    xlabel: Option<String>,
+    /// Label of a panel's y axis (repeatable: one per panel, from the top).
+    #[arg(long)]
+    ylabel: Vec<String>,
+    /// log10 x axis (points at x <= 0 are left out).
+    #[arg(long)]
+    logx: bool,
+    /// Show only A <= x <= B.
+    #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
+    xlim: Option<String>,
+}
+
+#[derive(Args)]
+struct SpectrumArgs {
+    /// A results CSV with a uniformly spaced `time` column (`oleo simulate --out`).
+    csv: PathBuf,
+    /// The column to analyse.
+    #[arg(long)]
+    var: String,
+    /// Start of the window [s] (default: the first row).
+    #[arg(long, allow_hyphen_values = true)]
+    from: Option<f64>,
+    /// End of the window [s] (default: the last row).
+    #[arg(long, allow_hyphen_values = true)]
+    to: Option<f64>,
+    /// Spectrum CSV: frequency_hz, amplitude.
+    #[arg(long, short)]
+    out: PathBuf,
+    /// Also plot the spectrum (.svg or .png).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Write and search only frequencies up to this [Hz].
+    #[arg(long = "max-freq", value_name = "HZ")]
+    max_freq: Option<f64>,
 }
 
 #[derive(Args)]
@@ -76,6 +134,13 @@ struct LqrArgs {
     /// Output JSON with K, P and the closed-loop eigenvalues.
     #[arg(long, short)]
     out: PathBuf,
+    /// Also write K as a parameter file for `--params`: `NAME = [k11, k12; k21, ...]`.
+    #[arg(long = "param-file", value_name = "FILE")]
+    param_file: Option<PathBuf>,
+    /// The parameter K is written to in --param-file (e.g. `lqr.K` for a
+    /// StateFeedback component `lqr`).
+    #[arg(long = "param-name", value_name = "NAME", default_value = "K")]
+    param_name: String,
 }
 
 #[derive(Args)]
@@ -153,6 +218,9 @@ struct LinearizeArgs {
     /// Output file.
     #[arg(long, short)]
     out: PathBuf,
+    /// Also plot the poles (x) and transmission zeros (o) in the complex plane (.svg/.png).
+    #[arg(long, value_name = "FIG")]
+    pzmap: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -198,18 +266,94 @@ struct ModelArgs {
     /// Override a parameter: NAME=VALUE (repeatable; dotted names reach into components).
     #[arg(long = "param", value_name = "NAME=VALUE")]
     params: Vec<String>,
+    /// Read overrides from a file (repeatable): one NAME=VALUE a line as --param takes it;
+    /// blank lines and lines starting with `#` or `//` are skipped; --param wins.
+    #[arg(long = "params", value_name = "FILE")]
+    param_files: Vec<PathBuf>,
 }
 
 impl ModelArgs {
-    fn request(&self) -> ModelRequest {
-        ModelRequest {
+    /// The request, with the `--params` files' lines before the `--param` values (the
+    /// flattener applies overrides in order, so the command line wins).
+    fn request(&self) -> Result<ModelRequest, ExitCode> {
+        let mut params = Vec::new();
+        for f in &self.param_files {
+            params.extend(read_param_file(f)?);
+        }
+        params.extend(self.params.iter().cloned());
+        Ok(ModelRequest {
             file: self.file.clone(),
             model: self.model.clone(),
             libs: self.libs.clone(),
-            params: self.params.clone(),
+            params,
             ignore_env: false,
-        }
+        })
     }
+}
+
+/// The `NAME=VALUE` lines of a `--params` file. Each is checked here so that an error
+/// names `FILE:LINE` and the line, not a `--param` the user never typed.
+fn read_param_file(path: &std::path::Path) -> Result<Vec<String>, ExitCode> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        cli_error(
+            format!("cannot read the parameter file `{}`: {e}", path.display()),
+            "check the path given to --params",
+        )
+    })?;
+    let mut out = Vec::new();
+    for (k, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.is_empty() || t.starts_with('#') || t.starts_with("//") {
+            continue;
+        }
+        let at = format!("{}:{}", path.display(), k + 1);
+        let Some((name, value)) = t.split_once('=') else {
+            return Err(cli_error(
+                format!("{at}: `{t}` is not of the form NAME=VALUE"),
+                "write one override a line, e.g. `gear.c = -1e5`",
+            ));
+        };
+        if !is_dotted_name(name.trim()) {
+            return Err(cli_error(
+                format!("{at}: `{}` is not a parameter name", name.trim()),
+                "use a dotted name such as `gear.c` or `lqr.K`",
+            ));
+        }
+        let mut sources = SourceMap::new();
+        let file = sources.add(at.clone(), value.to_string());
+        if let Err(mut errs) = oleo::syntax::parse_expression(file, value) {
+            for d in &mut errs {
+                d.message = format!(
+                    "{at}: the value of `{}` is not a valid expression: {}",
+                    name.trim(),
+                    d.message
+                );
+            }
+            return Err(report(&sources, &errs));
+        }
+        out.push(t.to_string());
+    }
+    Ok(out)
+}
+
+/// `a.b_2.c`: dot-separated identifiers (what `--param` accepts as a name).
+fn is_dotted_name(name: &str) -> bool {
+    !name.is_empty()
+        && name.split('.').all(|s| {
+            !s.is_empty()
+                && s.chars().all(|c| c.is_alphanumeric() || c == '_')
+                && !s.starts_with(|c: char| c.is_ascii_digit())
+        })
+}
+
+/// The request of a model command, or the exit code of a bad `--params` file.
+macro_rules! request {
+    ($args:expr) => {
+        match $args.request() {
+            Ok(r) => r,
+            Err(code) => return code,
+        }
+    };
 }
 
 fn main() -> ExitCode {
@@ -241,11 +385,13 @@ fn run() -> ExitCode {
         Command::Sweep(args) => sweep(&args),
         Command::Lqr(args) => lqr(&args),
         Command::Bode(args) => bode(&args),
+        Command::Plot(args) => plot(&args),
+        Command::Spectrum(args) => spectrum(&args),
     }
 }
 
 fn check(args: &ModelArgs) -> ExitCode {
-    let (lib, flat) = driver::flatten_request(&args.request());
+    let (lib, flat) = driver::flatten_request(&request!(args));
     let flat = match flat {
         Ok(f) => f,
         Err(errs) => return report(&lib.sources, &errs),
@@ -292,7 +438,7 @@ fn check(args: &ModelArgs) -> ExitCode {
 }
 
 fn flatten(args: &ModelArgs, out: Option<PathBuf>) -> ExitCode {
-    let (lib, flat) = driver::flatten_request(&args.request());
+    let (lib, flat) = driver::flatten_request(&request!(args));
     let flat = match flat {
         Ok(f) => f,
         Err(errs) => return report(&lib.sources, &errs),
@@ -368,7 +514,7 @@ impl oleo::solve::simulate::Sink for CsvSink {
 }
 
 fn simulate(args: &SimulateArgs) -> ExitCode {
-    let (lib, flat) = driver::flatten_request(&args.model.request());
+    let (lib, flat) = driver::flatten_request(&request!(args.model));
     let flat = match flat {
         Ok(f) => f,
         Err(errs) => return report(&lib.sources, &errs),
@@ -512,7 +658,7 @@ fn linearize(args: &LinearizeArgs) -> ExitCode {
             }
         },
     };
-    let (lib, flat) = driver::flatten_request(&args.model.request());
+    let (lib, flat) = driver::flatten_request(&request!(args.model));
     let flat = match flat {
         Ok(f) => f,
         Err(errs) => return report(&lib.sources, &errs),
@@ -631,6 +777,11 @@ fn linearize(args: &LinearizeArgs) -> ExitCode {
     if let Err(e) = format.write(&model, &args.out) {
         return report(&lib.sources, &[e.into()]);
     }
+    if let Some(fig) = &args.pzmap {
+        if let Err(code) = pole_zero_map(&model, fig) {
+            return code;
+        }
+    }
     eprintln!(
         "{}: {} states, {} inputs, {} outputs at t = {} -> {}",
         flat.name,
@@ -652,7 +803,7 @@ fn sweep(args: &SweepArgs) -> ExitCode {
             Err(d) => return report(&oleo::diagnostics::SourceMap::new(), &[d]),
         }
     }
-    let req = args.model.request();
+    let req = request!(args.model);
     let points = match oleo::sweep::sweep(&req, &axes, args.steady) {
         Ok(p) => p,
         Err(errs) => {
@@ -922,6 +1073,11 @@ fn lqr(args: &LqrArgs) -> ExitCode {
             "check the folder exists and is writable",
         );
     }
+    if let Some(file) = &args.param_file {
+        if let Err(code) = write_gain_file(file, &args.param_name, &sol.k, &lin) {
+            return code;
+        }
+    }
     let worst = sol
         .closed_loop_eigenvalues
         .iter()
@@ -1105,4 +1261,273 @@ fn render_one(sources: &SourceMap, d: &Diagnostic) -> Report {
         file.path.display().to_string(),
         file.text.to_string(),
     ))
+}
+
+/// `oleo plot`: curves from CSV files on stacked panels.
+fn plot(args: &PlotArgs) -> ExitCode {
+    use oleo::output::{
+        overlay_panels, parse_limits, plot_panels, CurveSpec, OverlayRequest, XAxis,
+    };
+    let no_sources = SourceMap::new();
+    let specs: Result<Vec<CurveSpec>, Diagnostic> =
+        args.specs.iter().map(|s| CurveSpec::parse(s)).collect();
+    let specs = match specs {
+        Ok(s) => s,
+        Err(d) => return report(&no_sources, &[d]),
+    };
+    let range = match args.xlim.as_deref().map(parse_limits).transpose() {
+        Ok(r) => r,
+        Err(d) => return report(&no_sources, &[d]),
+    };
+    if args.logx && range.is_some_and(|(lo, _)| lo <= 0.0) {
+        return cli_error(
+            format!(
+                "`--xlim {}`: a log axis needs positive limits",
+                args.xlim.as_deref().unwrap_or_default()
+            ),
+            "give e.g. --xlim 0.1:100 with --logx",
+        );
+    }
+    let req = OverlayRequest {
+        specs,
+        x: args.x.clone(),
+        y_labels: args.ylabel.clone(),
+    };
+    let (panels, x_column) = match overlay_panels(&req) {
+        Ok(p) => p,
+        Err(d) => return report(&no_sources, &[d]),
+    };
+    if args.logx
+        && panels
+            .iter()
+            .flat_map(|p| &p.curves)
+            .any(|c| c.x.iter().any(|x| *x <= 0.0))
+    {
+        eprintln!("warning: --logx leaves out the points at x <= 0");
+    }
+    let axis = XAxis {
+        label: args.xlabel.clone().unwrap_or(x_column),
+        log: args.logx,
+        range,
+    };
+    let title = args.title.clone().unwrap_or_default();
+    if let Err(e) = plot_panels(&args.out, &title, &axis, &panels) {
+        return report(&no_sources, &[e.into()]);
+    }
+    let curves: usize = panels.iter().map(|p| p.curves.len()).sum();
+    eprintln!(
+        "{curves} curve(s) on {} panel(s) -> {}",
+        panels.len(),
+        args.out.display()
+    );
+    ExitCode::SUCCESS
+}
+
+/// `oleo spectrum`: the amplitude spectrum of one column over a time window.
+fn spectrum(args: &SpectrumArgs) -> ExitCode {
+    use oleo::output::{amplitude_spectrum, format_f64, read_csv, spectrum::window_range};
+    let no_sources = SourceMap::new();
+    let table = match read_csv(&args.csv) {
+        Ok(t) => t,
+        Err(e) => return report(&no_sources, &[e.into()]),
+    };
+    let columns = || table.names.join(", ");
+    let Some(time) = table.time() else {
+        return cli_error(
+            format!("`{}` has no `time` column", args.csv.display()),
+            &format!(
+                "a results CSV from `oleo simulate` starts with `time`; columns: {}",
+                columns()
+            ),
+        );
+    };
+    let Some(values) = table.column(&args.var) else {
+        let guess = oleo::library::closest(&args.var, table.names.iter().cloned());
+        let help = match guess {
+            Some(g) => format!("did you mean `{g}`? columns: {}", columns()),
+            None => format!("columns: {}", columns()),
+        };
+        return cli_error(
+            format!("`{}` has no column `{}`", args.csv.display(), args.var),
+            &help,
+        );
+    };
+    if let (Some(a), Some(b)) = (args.from, args.to) {
+        if a.is_nan() || b.is_nan() || a >= b {
+            return cli_error(
+                format!("the window --from {a} --to {b} is empty"),
+                "give --from smaller than --to",
+            );
+        }
+    }
+    let rows = window_range(time, args.from, args.to);
+    let (t, v) = (&time[rows.clone()], &values[rows]);
+    let mut spec = match amplitude_spectrum(t, v) {
+        Ok(s) => s,
+        Err(e) => {
+            return cli_error(
+                format!("`{}`, column `{}`: {e}", args.csv.display(), args.var),
+                "simulate with a fixed --interval (rows at events break the grid) and choose a window with --from/--to",
+            )
+        }
+    };
+    if let Some(f) = args.max_freq {
+        if f.is_nan() || f <= 0.0 {
+            return cli_error(
+                format!("--max-freq {f} is not positive"),
+                "give a frequency in Hz",
+            );
+        }
+        spec.truncate(f);
+    }
+    let mut text = String::from("frequency_hz,amplitude\n");
+    for (f, a) in spec.frequency_hz.iter().zip(&spec.amplitude) {
+        text.push_str(&format!("{},{}\n", format_f64(*f), format_f64(*a)));
+    }
+    if let Err(e) = std::fs::write(&args.out, text) {
+        return cli_error(
+            format!("cannot write `{}`: {e}", args.out.display()),
+            "check the folder exists and is writable",
+        );
+    }
+    eprintln!(
+        "{} samples from t = {} to {} s, bin spacing {} Hz -> {}",
+        t.len(),
+        t[0],
+        t[t.len() - 1],
+        format_f64(spec.df),
+        args.out.display()
+    );
+    match spec.dominant() {
+        Some(p) => {
+            // Enough decimals to show a hundredth of a bin.
+            let digits = (-(spec.df / 100.0).log10()).ceil().clamp(2.0, 9.0) as usize;
+            let amp = if p.amplitude != 0.0 && p.amplitude.abs() < 1e-3 {
+                format!("{:.4e}", p.amplitude)
+            } else {
+                format!("{:.4}", p.amplitude)
+            };
+            out!("dominant {:.digits$} Hz, amplitude {amp}", p.frequency_hz);
+        }
+        None => out!("dominant: none (the signal is constant over the window)"),
+    }
+    if let Some(fig) = &args.plot {
+        use oleo::output::{plot_xy, CurveStyle, XyCurve};
+        let curve = XyCurve {
+            name: args.var.clone(),
+            x: spec.frequency_hz.clone(),
+            y: spec.amplitude.clone(),
+            style: CurveStyle::Line,
+        };
+        let title = format!("Amplitude spectrum of {}", args.var);
+        if let Err(e) = plot_xy(fig, &title, "frequency [Hz]", "amplitude", &[curve]) {
+            return report(&no_sources, &[e.into()]);
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+/// `linearize --pzmap`: eigenvalues of A (x) and, for square systems, the transmission
+/// zeros (o) in the complex plane.
+fn pole_zero_map(
+    model: &oleo::output::export::LinearModel,
+    fig: &std::path::Path,
+) -> Result<(), ExitCode> {
+    use oleo::output::{plot_xy, CurveStyle, XyCurve};
+    let ss = oleo::control::StateSpace::from_rows(
+        &model.a,
+        &model.b,
+        &model.c,
+        &model.d,
+        model.states.clone(),
+        model.inputs.clone(),
+        model.outputs.clone(),
+    )
+    .map_err(|e| cli_error(format!("pole-zero map: {e}"), "check the linearisation"))?;
+    let poles = oleo::control::eigen(&ss.a).map_err(|e| {
+        eprintln!("error[E301]: pole-zero map: eigenvalues of A: {e}");
+        ExitCode::from(2)
+    })?;
+    let (m, p) = (ss.n_inputs(), ss.n_outputs());
+    let zeros = if m == p && m > 0 {
+        match oleo::control::transmission_zeros(&ss) {
+            Ok(z) => Some(z.zeros),
+            Err(e) => {
+                eprintln!("warning: pole-zero map: no zeros plotted: {e}");
+                None
+            }
+        }
+    } else {
+        eprintln!(
+            "note: pole-zero map: transmission zeros exist only for square systems ({m} inputs, {p} outputs); plotting the poles only"
+        );
+        None
+    };
+    let mut curves = vec![XyCurve {
+        name: "poles".into(),
+        x: poles.iter().map(|l| l.real).collect(),
+        y: poles.iter().map(|l| l.imag).collect(),
+        style: CurveStyle::Crosses,
+    }];
+    if let Some(z) = zeros {
+        curves.push(XyCurve {
+            name: if z.is_empty() {
+                "zeros (none)".into()
+            } else {
+                "zeros".into()
+            },
+            x: z.iter().map(|l| l.re).collect(),
+            y: z.iter().map(|l| l.im).collect(),
+            style: CurveStyle::Rings,
+        });
+    }
+    let title = if model.model.is_empty() {
+        "Pole-zero map".to_string()
+    } else {
+        format!("Pole-zero map of {}", model.model)
+    };
+    plot_xy(fig, &title, "Re [1/s]", "Im [1/s]", &curves)
+        .map_err(|e| report(&SourceMap::new(), &[e.into()]))
+}
+
+/// `lqr --param-file`: K as one `NAME = [k11, k12; k21, ...]` line (Modelica matrix,
+/// shortest round-trip numbers) after a comment naming the column order.
+fn write_gain_file(
+    file: &std::path::Path,
+    name: &str,
+    k: &faer::Mat<f64>,
+    lin: &oleo::output::export::LinearModel,
+) -> Result<(), ExitCode> {
+    if !is_dotted_name(name) {
+        return Err(cli_error(
+            format!("`--param-name {name}` is not a parameter name"),
+            "use a dotted name such as `lqr.K`",
+        ));
+    }
+    if (0..k.nrows()).any(|i| (0..k.ncols()).any(|j| !k[(i, j)].is_finite())) {
+        return Err(cli_error(
+            "the gain K has non-finite entries; not writing --param-file",
+            "check the weights and the linearisation",
+        ));
+    }
+    let rows: Vec<String> = (0..k.nrows())
+        .map(|i| {
+            (0..k.ncols())
+                .map(|j| oleo::output::format_f64(k[(i, j)]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    let text = format!(
+        "// LQR gain, u = -K x; rows: {}; columns: {}\n{name} = [{}]\n",
+        lin.inputs.join(", "),
+        lin.states.join(", "),
+        rows.join("; ")
+    );
+    std::fs::write(file, text).map_err(|e| {
+        cli_error(
+            format!("cannot write `{}`: {e}", file.display()),
+            "check the folder exists and is writable",
+        )
+    })
 }

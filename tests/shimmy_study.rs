@@ -478,3 +478,57 @@ fn steering_unit_in_closed_loop_damps_the_pulse() {
     let amp = amplitude(&supplied, "inertia.phi", 1.8, 2.0);
     assert!(amp < 0.1f64.to_radians(), "{amp:.3e} rad");
 }
+
+#[test]
+fn lqr_gains_over_the_thesis_weights_match_scipy() {
+    // Fig. 5.3's q = 1 .. 1e5 with R = 1; q = 1e5 once failed in the sign-function
+    // iteration (the unbalanced Hamiltonian looked singular).
+    let text = std::fs::read_to_string(root().join("tests/reference/shimmy_lqr.json"))
+        .expect("tests/reference/shimmy_lqr.json (make_shimmy_lqr.py)");
+    let doc: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let rows = |key: &str| -> Vec<Vec<f64>> {
+        doc[key]
+            .as_array()
+            .expect("rows")
+            .iter()
+            .map(|r| {
+                r.as_array()
+                    .expect("row")
+                    .iter()
+                    .map(|x| x.as_f64().expect("number"))
+                    .collect()
+            })
+            .collect()
+    };
+    let ss = StateSpace::from_rows(
+        &rows("A"),
+        &rows("B"),
+        &[vec![1.0, 0.0, 0.0]],
+        &[vec![0.0]],
+        vec!["psi".into(), "y".into(), "omega".into()],
+        vec!["u".into()],
+        vec!["psi".into()],
+    )
+    .expect("state space");
+    for case in doc["cases"].as_array().expect("cases") {
+        let q = case["q"].as_f64().expect("q");
+        let want: Vec<f64> = case["K"]
+            .as_array()
+            .expect("K")
+            .iter()
+            .map(|x| x.as_f64().expect("number"))
+            .collect();
+        let k = lqr_for(&ss, &Weights::Scalar { q, r: 1.0 })
+            .unwrap_or_else(|e| panic!("q = {q}: {e}"))
+            .k;
+        let norm = want.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let err = (0..3)
+            .map(|j| (k[(0, j)] - want[j]).abs())
+            .fold(0.0f64, f64::max);
+        check(
+            &format!("K at q = {q} vs SciPy (relative to |K|)"),
+            err / norm,
+            1e-9,
+        );
+    }
+}

@@ -95,7 +95,12 @@ pub fn care(a: &Mat<f64>, b: &Mat<f64>, q: &Mat<f64>, r: &Mat<f64>) -> Result<Ca
     );
     check_hamiltonian(&h)?;
 
-    let (w, sign_iterations) = sign_function(&h, "the Hamiltonian")?;
+    // The sign function of the balanced H (D⁻¹ H D, D diagonal powers of 2), mapped
+    // back: sign(H) = D sign(D⁻¹ H D) D⁻¹. With Q = 1e5 I next to unit S the unbalanced
+    // iterates looked singular to the pivot test (thesis Fig. 5.3's q = 1e5).
+    let (hb, d) = balance(&h);
+    let (wb, sign_iterations) = sign_function(&hb, "the Hamiltonian")?;
+    let w = Mat::from_fn(wb.nrows(), wb.ncols(), |i, j| d[i] * wb[(i, j)] / d[j]);
     let mut p = subspace_solution(&w, n)?;
 
     // Newton–Kleinman refinement while the residual falls.

@@ -15,29 +15,37 @@
 //! - [`plot_time_series`], [`plot_xy`], [`plot_table`]: SVG (`.svg`) or PNG (`.png`) plots
 //!   with plotters. PNG text is drawn from pre-rasterised DejaVu Sans glyphs (`text.rs`),
 //!   because plotters is built without a font engine.
+//! - [`plot_panels`]: stacked x-y panels over one (linear or log10) x axis; with
+//!   [`overlay_panels`] (`overlay.rs`) the curves of `oleo plot FILE:COLUMN...` specs.
+//! - [`amplitude_spectrum`] (`spectrum.rs`): Hann-windowed single-sided amplitude spectra
+//!   of uniformly sampled columns (`oleo spectrum`), with interpolated peaks.
 //! - [`Progress`]: an indicatif bar in simulated-time units, hidden off a terminal.
 //!
 //! Every failure is an [`OutputError`] (the path and the reason), which converts into a
 //! [`Diagnostic`] with [`Code::Io`].
 
 pub mod export;
+mod overlay;
 mod plot;
 mod progress;
 mod results;
 mod select;
+pub mod spectrum;
 mod text;
 
 pub use self::export::{
     json_string, m_script, mat_bytes, parse_json, read_json, write_json, write_m, write_mat,
     ExportError, ExportFormat, InvalidLinearModel, LinearModel,
 };
+pub use self::overlay::{overlay_panels, parse_limits, CurveSpec, OverlayRequest};
 pub use self::plot::{
-    axis_label, plot_table, plot_time_series, plot_xy, CurveStyle, PlotFormat, TimeSeries, XyCurve,
-    MAX_PANELS, MAX_SERIES_PER_PANEL,
+    axis_label, plot_panels, plot_table, plot_time_series, plot_xy, CurveStyle, PlotFormat,
+    TimeSeries, XAxis, XyCurve, XyPanel, MAX_PANELS, MAX_SERIES_PER_PANEL,
 };
 pub use self::progress::Progress;
 pub use self::results::{format_f64, read_csv, CsvWriter, FlushPolicy, ResultTable};
 pub use self::select::{select_vars, split_var_list, UnknownPattern};
+pub use self::spectrum::{amplitude_spectrum, Peak, Spectrum, SpectrumError};
 
 use crate::diagnostics::{Code, Diagnostic};
 use std::fmt;

@@ -9,6 +9,7 @@
 use super::results::ResultTable;
 use super::text;
 use super::OutputError;
+use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -30,8 +31,9 @@ const LABEL_PX: f64 = 16.0;
 const TICK_PX: f64 = 14.0;
 const LEGEND_PX: f64 = 14.0;
 
-/// Tableau 10, first eight.
-const PALETTE: [RGBColor; MAX_SERIES_PER_PANEL] = [
+/// Tableau 10 (the first eight are enough for one panel; stacked x-y panels use all ten
+/// before repeating).
+const PALETTE: [RGBColor; 10] = [
     RGBColor(0x1f, 0x77, 0xb4),
     RGBColor(0xff, 0x7f, 0x0e),
     RGBColor(0x2c, 0xa0, 0x2c),
@@ -40,6 +42,8 @@ const PALETTE: [RGBColor; MAX_SERIES_PER_PANEL] = [
     RGBColor(0x8c, 0x56, 0x4b),
     RGBColor(0xe3, 0x77, 0xc2),
     RGBColor(0x7f, 0x7f, 0x7f),
+    RGBColor(0xbc, 0xbd, 0x22),
+    RGBColor(0x17, 0xbe, 0xcf),
 ];
 
 /// The file format a plot path asks for.
@@ -79,8 +83,31 @@ pub type TimeSeries = (String, Vec<f64>, Option<String>);
 pub enum CurveStyle {
     #[default]
     Line,
+    /// Filled dots.
     Points,
     LinePoints,
+    /// `x` markers, no line (poles of a pole-zero map).
+    Crosses,
+    /// Hollow `o` markers, no line (zeros of a pole-zero map).
+    Rings,
+}
+
+impl CurveStyle {
+    /// Markers only, no connecting line.
+    fn markers_only(self) -> bool {
+        matches!(
+            self,
+            CurveStyle::Points | CurveStyle::Crosses | CurveStyle::Rings
+        )
+    }
+
+    /// The marker drawn at the points (the legend shows it when there is no line).
+    fn marker(self) -> CurveStyle {
+        match self {
+            CurveStyle::Line | CurveStyle::LinePoints => CurveStyle::Points,
+            other => other,
+        }
+    }
 }
 
 /// One curve of an x-y plot.
@@ -167,6 +194,9 @@ pub fn plot_time_series(
                     })
                     .collect(),
                 pad_x: false,
+                log_x: false,
+                x_range: None,
+                colors: (0..chunk.len()).collect(),
             });
         }
     }
@@ -198,54 +228,169 @@ pub fn plot_xy(
     y_label: &str,
     curves: &[XyCurve],
 ) -> Result<(), OutputError> {
+    let axis = XAxis {
+        label: x_label.to_string(),
+        ..XAxis::default()
+    };
+    let panel = XyPanel {
+        y_label: y_label.to_string(),
+        curves: curves.to_vec(),
+    };
+    plot_panels(path, title, &axis, std::slice::from_ref(&panel))
+}
+
+/// One panel of a stacked x-y figure: its y-axis label and its curves.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct XyPanel {
+    pub y_label: String,
+    pub curves: Vec<XyCurve>,
+}
+
+/// The x axis shared by the panels of a stacked figure.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct XAxis {
+    /// Shown under the bottom panel only.
+    pub label: String,
+    /// A log10 axis (decade ticks labelled 1, 10, 100, ...); points with x <= 0 are left out.
+    pub log: bool,
+    /// Show only `lo <= x <= hi` (default: the data's range).
+    pub range: Option<(f64, f64)>,
+}
+
+/// Plot panels stacked vertically over one x axis (same styling as [`plot_xy`]). Each
+/// curve keeps its own x values, so curves from different grids can share a panel. At most
+/// [`MAX_PANELS`] panels of at most [`MAX_SERIES_PER_PANEL`] curves.
+pub fn plot_panels(
+    path: &Path,
+    title: &str,
+    axis: &XAxis,
+    panels: &[XyPanel],
+) -> Result<(), OutputError> {
     let format = PlotFormat::from_path(path)?;
-    if curves.is_empty() {
+    check_panels(path, axis, panels)?;
+    // The x values with the points the axis cannot show replaced by gaps (NaN).
+    let shown: Vec<Vec<Vec<f64>>> = panels
+        .iter()
+        .map(|p| p.curves.iter().map(|c| visible_x(c, axis)).collect())
+        .collect();
+    let n = panels.len();
+    // One colour per curve name across the figure: the same series on several panels
+    // (a Bode plot's magnitude and phase) keeps its colour, different ones differ.
+    let mut names: Vec<&str> = Vec::new();
+    let colors: Vec<Vec<usize>> = panels
+        .iter()
+        .map(|p| {
+            p.curves
+                .iter()
+                .map(|c| match names.iter().position(|n| *n == c.name) {
+                    Some(i) => i,
+                    None => {
+                        names.push(&c.name);
+                        names.len() - 1
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let panels: Vec<Panel> = panels
+        .iter()
+        .zip(&shown)
+        .enumerate()
+        .map(|(k, (p, xs))| Panel {
+            x_label: if k + 1 == n {
+                axis.label.clone()
+            } else {
+                String::new()
+            },
+            y_label: p.y_label.clone(),
+            curves: p
+                .curves
+                .iter()
+                .zip(xs)
+                .map(|(c, x)| Curve {
+                    name: &c.name,
+                    x,
+                    y: &c.y,
+                    style: c.style,
+                })
+                .collect(),
+            pad_x: p.curves.iter().any(|c| c.style != CurveStyle::Line),
+            log_x: axis.log,
+            x_range: axis.range,
+            colors: colors[k].clone(),
+        })
+        .collect();
+    render_to(path, format, &Figure { title, panels })
+}
+
+/// The limits [`plot_panels`] enforces, as errors naming the plot file.
+fn check_panels(path: &Path, axis: &XAxis, panels: &[XyPanel]) -> Result<(), OutputError> {
+    if panels.iter().all(|p| p.curves.is_empty()) {
         return Err(OutputError::new(path, "nothing to plot: no curves given"));
     }
-    if curves.len() > MAX_SERIES_PER_PANEL {
+    if panels.len() > MAX_PANELS {
         return Err(OutputError::new(
             path,
             format!(
-                "{} curves given; one x-y plot shows at most {MAX_SERIES_PER_PANEL}",
-                curves.len()
+                "{} panels given; one figure holds at most {MAX_PANELS}",
+                panels.len()
             ),
         ));
     }
-    for c in curves {
-        if c.x.len() != c.y.len() {
+    for (k, p) in panels.iter().enumerate() {
+        if p.curves.len() > MAX_SERIES_PER_PANEL {
             return Err(OutputError::new(
                 path,
                 format!(
-                    "curve `{}` has {} x values and {} y values",
-                    c.name,
-                    c.x.len(),
-                    c.y.len()
+                    "{} curves on panel {}; one panel shows at most {MAX_SERIES_PER_PANEL}",
+                    p.curves.len(),
+                    k + 1
                 ),
             ));
         }
+        for c in &p.curves {
+            if c.x.len() != c.y.len() {
+                return Err(OutputError::new(
+                    path,
+                    format!(
+                        "curve `{}` has {} x values and {} y values",
+                        c.name,
+                        c.x.len(),
+                        c.y.len()
+                    ),
+                ));
+            }
+        }
     }
-    let panel = Panel {
-        x_label: x_label.to_string(),
-        y_label: y_label.to_string(),
-        curves: curves
-            .iter()
-            .map(|c| Curve {
-                name: &c.name,
-                x: &c.x,
-                y: &c.y,
-                style: c.style,
-            })
-            .collect(),
-        pad_x: curves.iter().any(|c| c.style != CurveStyle::Line),
-    };
-    render_to(
-        path,
-        format,
-        &Figure {
-            title,
-            panels: vec![panel],
-        },
-    )
+    if let Some((lo, hi)) = axis.range {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) || (axis.log && lo <= 0.0) {
+            return Err(OutputError::new(
+                path,
+                format!("the x range {lo}..{hi} is empty or not finite"),
+            )
+            .with_help(if axis.log {
+                "on a log axis both limits must be positive, the first smaller"
+            } else {
+                "give two finite limits, the first smaller"
+            }));
+        }
+    }
+    Ok(())
+}
+
+/// A curve's x values with the points outside the axis range, or at x <= 0 on a log axis,
+/// made NaN: they are not drawn and do not widen the y range.
+fn visible_x(c: &XyCurve, axis: &XAxis) -> Vec<f64> {
+    c.x.iter()
+        .map(|&x| {
+            let inside = axis.range.is_none_or(|(lo, hi)| x >= lo && x <= hi);
+            if inside && (!axis.log || x > 0.0) {
+                x
+            } else {
+                f64::NAN
+            }
+        })
+        .collect()
 }
 
 /// Plot every column of a results table (other than `time`) against `time`; `unit_of`
@@ -283,6 +428,13 @@ struct Panel<'a> {
     curves: Vec<Curve<'a>>,
     /// Pad the x range (so that markers at the ends are not cut).
     pad_x: bool,
+    /// log10 x axis; every x given is positive or NaN.
+    log_x: bool,
+    /// Fixed x limits instead of the data's range.
+    x_range: Option<(f64, f64)>,
+    /// Palette index of each curve (on stacked x-y panels one colour per curve name across
+    /// the figure; time-series panels each start at 0).
+    colors: Vec<usize>,
 }
 
 struct Figure<'a> {
@@ -377,20 +529,68 @@ fn draw<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Ticks asked of the x axis (and of y on small panels / large ones).
+const X_TICKS: usize = 10;
+
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
     tc: &RGBAColor,
 ) -> Result<(), String> {
+    let (x0, x1) = x_limits(panel);
+    let (y0, y1) = range(panel.curves.iter().flat_map(visible_y), true, true);
+    if panel.log_x {
+        let ticks = log_ticks(x0, x1);
+        let coord = (x0..x1).log_scale().with_key_points(ticks);
+        draw_chart(area, panel, tc, coord, (x0, x1), (y0, y1), &|v| {
+            log_tick_label(*v)
+        })
+    } else {
+        let x_fmt = TickFormat::new(&RangedCoordf64::from(x0..x1).key_points(X_TICKS));
+        let coord = RangedCoordf64::from(x0..x1);
+        draw_chart(area, panel, tc, coord, (x0, x1), (y0, y1), &|v| {
+            x_fmt.format(*v)
+        })
+    }
+}
+
+/// The x limits of a panel: fixed, or the data's (in log space on a log axis).
+fn x_limits(panel: &Panel) -> (f64, f64) {
+    if let Some(r) = panel.x_range {
+        return r;
+    }
+    let xs = panel.curves.iter().flat_map(|c| c.x.iter());
+    if !panel.log_x {
+        return range(xs, panel.pad_x, false);
+    }
+    let logs: Vec<f64> = xs.filter(|x| **x > 0.0).map(|x| x.log10()).collect();
+    let (l0, l1) = range(logs.iter(), panel.pad_x, false);
+    (10f64.powf(l0), 10f64.powf(l1))
+}
+
+/// The y values of the points that are drawn (x finite).
+fn visible_y<'a>(c: &'a Curve<'a>) -> impl Iterator<Item = &'a f64> {
+    c.x.iter()
+        .zip(c.y)
+        .filter(|(x, _)| x.is_finite())
+        .map(|(_, y)| y)
+}
+
+/// Draw the mesh, the curves and the legend of one panel on x coordinate `coord`.
+fn draw_chart<DB: DrawingBackend, X>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    tc: &RGBAColor,
+    coord: X,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    x_label: &dyn Fn(&f64) -> String,
+) -> Result<(), String>
+where
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    let (x0, x1) = range(
-        panel.curves.iter().flat_map(|c| c.x.iter()),
-        panel.pad_x,
-        false,
-    );
-    let (y0, y1) = range(panel.curves.iter().flat_map(|c| c.y.iter()), true, true);
-    let (x_ticks, y_ticks) = (10usize, if area.dim_in_pixel().1 < 400 { 6 } else { 8 });
-    let x_fmt = TickFormat::new(&RangedCoordf64::from(x0..x1).key_points(x_ticks));
+    let y_ticks = if area.dim_in_pixel().1 < 400 { 6 } else { 8 };
     let y_fmt = TickFormat::new(&RangedCoordf64::from(y0..y1).key_points(y_ticks));
     let y_tick_chars = RangedCoordf64::from(y0..y1)
         .key_points(y_ticks)
@@ -408,14 +608,13 @@ fn draw_panel<DB: DrawingBackend>(
         .margin_bottom(4)
         .x_label_area_size(x_area)
         .y_label_area_size(y_area)
-        .build_cartesian_2d(x0..x1, y0..y1)
+        .build_cartesian_2d(coord, y0..y1)
         .map_err(e)?;
-    let xf = |v: &f64| x_fmt.format(*v);
     let yf = |v: &f64| y_fmt.format(*v);
     let mut mesh = chart.configure_mesh();
-    mesh.x_labels(x_ticks)
+    mesh.x_labels(X_TICKS)
         .y_labels(y_ticks)
-        .x_label_formatter(&xf)
+        .x_label_formatter(x_label)
         .y_label_formatter(&yf)
         .label_style(font(TICK_PX, tc))
         .axis_desc_style(font(LABEL_PX, tc))
@@ -429,8 +628,10 @@ fn draw_panel<DB: DrawingBackend>(
     mesh.draw().map_err(e)?;
 
     let plot_px = chart.plotting_area().dim_in_pixel();
+    let to_u = |x: f64| if panel.log_x { x.log10() } else { x };
+    let (u0, u1) = (to_u(x0), to_u(x1));
     for (k, c) in panel.curves.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
+        let color = PALETTE[panel.colors.get(k).copied().unwrap_or(k) % PALETTE.len()];
         let line = color.stroke_width(2);
         let mut labelled = false;
         let name = legend_text(c.name);
@@ -440,14 +641,24 @@ fn draw_panel<DB: DrawingBackend>(
                 CurveStyle::Points => {
                     anno.legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
                 }
+                CurveStyle::Crosses => {
+                    anno.legend(move |(x, y)| Cross::new((x + 10, y), 5, color.stroke_width(2)));
+                }
+                CurveStyle::Rings => {
+                    anno.legend(move |(x, y)| Circle::new((x + 10, y), 5, color.stroke_width(2)));
+                }
                 _ => {
                     anno.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], line));
                 }
             }
         };
-        if c.style != CurveStyle::Points {
+        if !c.style.markers_only() {
             for seg in finite_segments(c.x, c.y) {
-                let seg = decimate(seg, (x0, x1), plot_px.0);
+                let seg = if panel.log_x {
+                    seg // decimate() assumes a linear x axis
+                } else {
+                    decimate(seg, (x0, x1), plot_px.0)
+                };
                 let anno = chart.draw_series(LineSeries::new(seg, line)).map_err(e)?;
                 if !labelled {
                     label(anno, c.style);
@@ -460,10 +671,20 @@ fn draw_panel<DB: DrawingBackend>(
                 c.x.iter()
                     .zip(c.y)
                     .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .map(|(&x, &y)| Circle::new((x, y), 3, color.filled()));
-            let anno = chart.draw_series(pts).map_err(e)?;
+                    .map(|(&x, &y)| (x, y));
+            let anno = match c.style {
+                CurveStyle::Crosses => chart
+                    .draw_series(pts.map(|p| Cross::new(p, 5, color.stroke_width(2))))
+                    .map_err(e)?,
+                CurveStyle::Rings => chart
+                    .draw_series(pts.map(|p| Circle::new(p, 5, color.stroke_width(2))))
+                    .map_err(e)?,
+                _ => chart
+                    .draw_series(pts.map(|p| Circle::new(p, 3, color.filled())))
+                    .map_err(e)?,
+            };
             if !labelled {
-                label(anno, CurveStyle::Points);
+                label(anno, c.style.marker());
                 labelled = true;
             }
         }
@@ -478,7 +699,7 @@ fn draw_panel<DB: DrawingBackend>(
 
     chart
         .configure_series_labels()
-        .position(legend_corner(panel, (x0, x1), (y0, y1), plot_px))
+        .position(legend_corner(panel, &to_u, (u0, u1), (y0, y1), plot_px))
         .margin(8)
         .legend_area_size(28)
         .border_style(RGBColor(0xaa, 0xaa, 0xaa))
@@ -487,6 +708,38 @@ fn draw_panel<DB: DrawingBackend>(
         .draw()
         .map_err(e)?;
     Ok(())
+}
+
+/// Tick positions of a log axis over [x0, x1]: the decades inside it, else 1-2-5 steps,
+/// else 1..9 steps, else the two ends (a range too narrow for round numbers).
+fn log_ticks(x0: f64, x1: f64) -> Vec<f64> {
+    let (d0, d1) = (x0.log10().floor() as i32, x1.log10().ceil() as i32);
+    let slack = 1e-9 * (x1 - x0);
+    for mantissas in [
+        &[1.0][..],
+        &[1.0, 2.0, 5.0],
+        &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0],
+    ] {
+        let ticks: Vec<f64> = (d0..=d1)
+            .flat_map(|d| mantissas.iter().map(move |m| m * 10f64.powi(d)))
+            .filter(|v| *v >= x0 - slack && *v <= x1 + slack)
+            .collect();
+        if ticks.len() >= 2 {
+            return ticks;
+        }
+    }
+    vec![x0, x1]
+}
+
+/// A log-axis tick label: the number itself (`0.1`, `1`, `20`, `1000`), scientific
+/// (`1e6`) outside 1e-4..1e6; six significant digits at most.
+fn log_tick_label(v: f64) -> String {
+    let v: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 type SeriesAnno<'a, DB> = plotters::chart::SeriesAnno<'a, DB>;
@@ -585,9 +838,11 @@ fn range<'a>(values: impl Iterator<Item = &'a f64>, pad: bool, is_y: bool) -> (f
     (lo - d, hi + d)
 }
 
-/// The legend corner covering the fewest data points.
+/// The legend corner covering the fewest data points; `to_u` maps x to the axis's
+/// linear coordinate (log10 on a log axis), `u0..u1` its range.
 fn legend_corner(
     panel: &Panel,
+    to_u: &dyn Fn(f64) -> f64,
     (x0, x1): (f64, f64),
     (y0, y1): (f64, f64),
     (pw, ph): (u32, u32),
@@ -610,7 +865,7 @@ fn legend_corner(
     for c in &panel.curves {
         let step = (c.x.len() / 2000).max(1);
         for (x, y) in c.x.iter().zip(c.y).step_by(step) {
-            let u = (x - x0) / (x1 - x0);
+            let u = (to_u(*x) - x0) / (x1 - x0);
             let v = (y - y0) / (y1 - y0);
             for (k, (_, cu, cv)) in corners.iter().enumerate() {
                 if u >= *cu && u <= cu + bw && v >= *cv && v <= cv + bh {
