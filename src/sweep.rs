@@ -1,8 +1,13 @@
 //! Stability maps: linearise the model over a grid of parameter values and report the
 //! largest real part of A's eigenvalues, stability, and the least stable oscillatory
 //! mode's frequency at every point (thesis Figs 2.5 and 2.6). Grid points run in
-//! parallel (rayon); each point flattens the model with its overrides, so derived
-//! parameters follow the varied ones exactly as in a single run.
+//! parallel (rayon).
+//!
+//! Fast path: when the varied parameters do not change the model's structure (probed by
+//! flattening at the first, middle and last grid points: same variables, equations,
+//! start values), the model is built and compiled once per worker and each point only
+//! sets the parameters (derived ones recomputed from their bindings), initialises and
+//! linearises. Otherwise every point flattens the model with its overrides.
 
 use faer::Mat;
 use rayon::prelude::*;
@@ -10,6 +15,7 @@ use rayon::prelude::*;
 use crate::control::{eigen, Mode};
 use crate::diagnostics::{Code, Diagnostic};
 use crate::driver::{flatten_request, ModelRequest};
+use crate::flat::{FlatModel, Value, VarId, Variability};
 use crate::linearize::{linearize, steady_state};
 use crate::solve::simulate::Simulation;
 
@@ -92,13 +98,30 @@ pub fn sweep(
     axes: &[Axis],
     steady: bool,
 ) -> Result<Vec<Point>, Vec<Diagnostic>> {
+    let points = grid(axes);
     // Check the model once, so a broken model gives one error, not one per point.
     point(
         base,
         axes,
-        &grid(axes).first().cloned().unwrap_or_default(),
+        &points.first().cloned().unwrap_or_default(),
         steady,
     )?;
+    if let Some(plan) = Parametric::probe(base, axes, &points) {
+        if let Ok(result) = sweep_parametric(&plan, &points, steady) {
+            return Ok(result);
+        }
+    }
+    sweep_flattening(base, axes, &points, steady)
+}
+
+/// The slow path: every grid point flattens and builds the model anew (public as the
+/// reference the fast path is tested against).
+pub fn sweep_flattening(
+    base: &ModelRequest,
+    axes: &[Axis],
+    points: &[Vec<f64>],
+    steady: bool,
+) -> Result<Vec<Point>, Vec<Diagnostic>> {
     // Flattening recurses with the model's depth: give the workers room.
     let pool = rayon::ThreadPoolBuilder::new()
         .stack_size(256 << 20)
@@ -110,10 +133,177 @@ pub fn sweep(
             )]
         })?;
     pool.install(|| {
-        grid(axes)
+        points
             .par_iter()
             .map(|values| point(base, axes, values, steady))
             .collect()
+    })
+}
+
+/// Whether [`sweep`] can take the fast path for these axes (the structure probe passes).
+pub fn is_parametric(base: &ModelRequest, axes: &[Axis]) -> bool {
+    Parametric::probe(base, axes, &grid(axes)).is_some()
+}
+
+/// A model whose structure does not depend on the varied parameters.
+struct Parametric {
+    flat: FlatModel,
+    /// The flat variable of each axis.
+    axis_vars: Vec<VarId>,
+    /// Parameters with a binding, in the flat model (recomputed at every point).
+    derived: Vec<VarId>,
+}
+
+impl Parametric {
+    /// Flatten at the first, middle and last grid points; `None` (use the slow path) if
+    /// an axis is not a scalar parameter or the structure differs between them.
+    fn probe(base: &ModelRequest, axes: &[Axis], points: &[Vec<f64>]) -> Option<Parametric> {
+        let picks = [0, points.len() / 2, points.len().saturating_sub(1)];
+        let mut flats = Vec::new();
+        for &k in &picks {
+            let mut req = base.clone();
+            for (a, v) in axes.iter().zip(points.get(k)?) {
+                req.params
+                    .push(format!("{}={}", a.name, crate::flat::format_real(*v)));
+            }
+            flats.push(flatten_request(&req).1.ok()?);
+        }
+        let shape = |f: &FlatModel| structure_signature(f);
+        let first = shape(&flats[0]);
+        if flats[1..].iter().any(|f| shape(f) != first) {
+            return None;
+        }
+        let flat = flats.swap_remove(0);
+        let mut axis_vars = Vec::new();
+        for a in axes {
+            let v = flat.variables.iter().position(|v| v.name == a.name)?;
+            if flat.variables[v].variability != Variability::Parameter {
+                return None;
+            }
+            axis_vars.push(v);
+        }
+        let derived = (0..flat.variables.len())
+            .filter(|&v| {
+                flat.variables[v].variability == Variability::Parameter
+                    && flat.variables[v].binding.is_some()
+                    && !axis_vars.contains(&v)
+            })
+            .collect();
+        Some(Parametric {
+            flat,
+            axis_vars,
+            derived,
+        })
+    }
+
+    /// Values of every parameter at a grid point: the axes' values, and the bound
+    /// parameters re-evaluated from their bindings until nothing changes (chains of
+    /// derived parameters settle in as many passes as they are long).
+    fn parameter_values(&self, values: &[f64]) -> Option<Vec<(VarId, f64)>> {
+        let vars = &self.flat.variables;
+        let mut current: Vec<Option<Value>> = vars.iter().map(|v| v.value.clone()).collect();
+        for (&v, &x) in self.axis_vars.iter().zip(values) {
+            current[v] = Some(Value::Real(x));
+        }
+        for _pass in 0..=self.derived.len() {
+            let mut changed = false;
+            for &v in &self.derived {
+                let binding = vars[v].binding.as_ref()?;
+                let new = crate::eval::eval(binding, &mut |x| {
+                    current[x]
+                        .clone()
+                        .ok_or(crate::eval::EvalError::NotConstant(x))
+                })
+                .ok()?;
+                if current[v].as_ref() != Some(&new) {
+                    current[v] = Some(new);
+                    changed = true;
+                }
+            }
+            if !changed {
+                let mut out: Vec<(VarId, f64)> = Vec::new();
+                for v in self.axis_vars.iter().chain(&self.derived) {
+                    out.push((*v, current[*v].as_ref()?.as_f64()?));
+                }
+                return Some(out);
+            }
+        }
+        None
+    }
+}
+
+/// What must not change for one compiled model to serve every grid point: variables
+/// (names, kinds, fixed flags, start values of non-parameters) and equation texts.
+fn structure_signature(f: &FlatModel) -> (Vec<String>, Vec<String>, Vec<String>) {
+    let starts = crate::solve::dae::start_values(f);
+    let vars = f
+        .variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let start = if v.variability == Variability::Parameter {
+                String::new()
+            } else {
+                format!("{:?}", starts[i])
+            };
+            format!("{} {:?} {:?} {start}", v.name, v.variability, v.fixed)
+        })
+        .collect();
+    let eqs = f.equations.iter().map(|e| f.equation_text(e, "")).collect();
+    let init = f
+        .initial_equations
+        .iter()
+        .map(|e| f.equation_text(e, ""))
+        .collect();
+    (vars, eqs, init)
+}
+
+/// The fast path: one compiled model per worker, re-parameterised at every point. Any
+/// failure (a point where the start-point choices of the build do not hold) sends the
+/// whole sweep to the slow path, which reports per point.
+fn sweep_parametric(
+    plan: &Parametric,
+    points: &[Vec<f64>],
+    steady: bool,
+) -> Result<Vec<Point>, ()> {
+    // The variables of the built DAE's model, by the flat model's names.
+    let probe = Simulation::new(&plan.flat).map_err(|_| ())?;
+    let index: std::collections::HashMap<&str, VarId> = probe
+        .dae
+        .model
+        .variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.name.as_str(), i))
+        .collect();
+    let dae_var = |v: VarId| index.get(plan.flat.variables[v].name.as_str()).copied();
+    let t0 = plan.flat.experiment.start_time.unwrap_or(0.0);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .stack_size(64 << 20)
+        .build()
+        .map_err(|_| ())?;
+    pool.install(|| {
+        points
+            .par_iter()
+            .map_init(
+                || Simulation::new(&plan.flat).ok(),
+                |sim, values| {
+                    let sim = sim.as_mut().ok_or(())?;
+                    let params = plan.parameter_values(values).ok_or(())?;
+                    let mapped: Vec<(VarId, f64)> = params
+                        .iter()
+                        .filter_map(|&(v, x)| dae_var(v).map(|d| (d, x)))
+                        .collect();
+                    sim.set_parameters(&mapped).map_err(|_| ())?;
+                    let mut op = sim.initialize(t0).map_err(|_| ())?;
+                    if steady {
+                        op = steady_state(&mut sim.dae, &op).map_err(|_| ())?;
+                    }
+                    let lin = linearize(&mut sim.dae, &op, &[], &[]).map_err(|_| ())?;
+                    analyse(values, &lin.a).map_err(|_| ())
+                },
+            )
+            .collect::<Result<Vec<Point>, ()>>()
     })
 }
 
@@ -148,13 +338,18 @@ fn point(
         op = steady_state(&mut sim.dae, &op).map_err(at)?;
     }
     let lin = linearize(&mut sim.dae, &op, &[], &[]).map_err(at)?;
-    let n = lin.a.len();
-    let a = Mat::<f64>::from_fn(n, n, |i, j| lin.a[i][j]);
+    analyse(values, &lin.a).map_err(at)
+}
+
+/// The stability numbers of A at one grid point.
+fn analyse(values: &[f64], a: &[Vec<f64>]) -> Result<Point, Vec<Diagnostic>> {
+    let n = a.len();
+    let a = Mat::<f64>::from_fn(n, n, |i, j| a[i][j]);
     let modes = eigen(&a).map_err(|e| {
-        at(vec![Diagnostic::new(
+        vec![Diagnostic::new(
             Code::Evaluation,
             format!("eigenvalues: {e:?}"),
-        )])
+        )]
     })?;
     let max_real = modes
         .iter()

@@ -8,7 +8,7 @@
 //! bisection on the closed-form coefficients: an independent reference for the sweep.
 
 use oleo::driver::ModelRequest;
-use oleo::sweep::{parse_axis, sweep};
+use oleo::sweep::{grid, is_parametric, parse_axis, sweep, sweep_flattening};
 
 /// Table 2.1 values; `c` varies.
 fn hurwitz(c: f64, v: f64) -> f64 {
@@ -112,4 +112,63 @@ fn frequency_of_the_least_stable_mode_matches_the_eigenvalues() {
         p[0].frequency_hz
     );
     assert!(!p[0].stable);
+}
+
+fn somieski(params: &[&str]) -> ModelRequest {
+    ModelRequest {
+        file: std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/ShimmySomieski.mo"),
+        params: params.iter().map(|s| s.to_string()).collect(),
+        ignore_env: true,
+        ..Default::default()
+    }
+}
+
+/// The fast path (one compiled model, parameters set per point) against flattening the
+/// model anew at every point: the same eigenvalues to rounding.
+fn assert_paths_agree(req: &ModelRequest, axes: &[&str], fast_path: bool) {
+    let axes: Vec<_> = axes.iter().map(|a| parse_axis(a).unwrap()).collect();
+    assert_eq!(
+        is_parametric(req, &axes),
+        fast_path,
+        "fast path taken for {axes:?}"
+    );
+    let fast = sweep(req, &axes, false).unwrap_or_else(|e| panic!("{e:?}"));
+    let slow =
+        sweep_flattening(req, &axes, &grid(&axes), false).unwrap_or_else(|e| panic!("{e:?}"));
+    assert_eq!(fast.len(), slow.len());
+    let mut worst = 0.0f64;
+    for (f, s) in fast.iter().zip(&slow) {
+        assert_eq!(f.values, s.values);
+        assert_eq!(f.stable, s.stable, "at {:?}", f.values);
+        for (a, b) in f.modes.iter().zip(&s.modes) {
+            let scale = b.natural_frequency_rad_s.max(1.0);
+            worst = worst.max(((a.real - b.real).abs() + (a.imag - b.imag).abs()) / scale);
+        }
+    }
+    println!("fast vs re-flattening: worst eigenvalue difference {worst:.2e} (relative)");
+    assert!(worst < 1e-12, "{worst:e}");
+}
+
+#[test]
+fn fast_sweep_matches_reflattening_over_velocity_and_damping() {
+    assert_paths_agree(
+        &somieski(&["c=-1e5", "y_0=0"]),
+        &["V=20:300:20", "k=-50:0:10"],
+        true,
+    );
+}
+
+#[test]
+fn fast_sweep_recomputes_derived_parameters() {
+    // kappa = -0.15 a^2 c_Fa F_z is bound to a: varying a must move kappa with it, and
+    // F_z moves both kappa and the tyre forces.
+    assert_paths_agree(&somieski(&["c=-1e5", "y_0=0"]), &["a=0.02:0.2:0.03"], true);
+    assert_paths_agree(&somieski(&["y_0=0"]), &["F_z=3000:15000:2000"], true);
+}
+
+#[test]
+fn fast_sweep_follows_parameters_that_move_the_start_point() {
+    // y_0 is a fixed start: the structure signature changes, so every point is flattened
+    // (the linearisation at the start point depends on it through the tyre's sine law).
+    assert_paths_agree(&somieski(&["c=-1e5"]), &["y_0=0:0.004:0.001"], false);
 }

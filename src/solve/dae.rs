@@ -118,6 +118,26 @@ pub struct Dae {
     pub known_start: Vec<f64>,
     /// How many times each original equation was differentiated (for reports).
     pub index: u32,
+    /// Symbolic Jacobians already built, by rows and columns: a sweep linearises the
+    /// same DAE at many points and needs them once.
+    pub jacobians: HashMap<(Vec<NodeId>, Vec<Leaf>), Vec<crate::expr::JacobianEntry>>,
+}
+
+impl Dae {
+    /// The sparse symbolic Jacobian d rows / d wrt (cached).
+    pub fn jacobian(
+        &mut self,
+        rows: &[NodeId],
+        wrt: &[Leaf],
+    ) -> Result<Vec<crate::expr::JacobianEntry>, crate::expr::ExprError> {
+        let key = (rows.to_vec(), wrt.to_vec());
+        if let Some(e) = self.jacobians.get(&key) {
+            return Ok(e.clone());
+        }
+        let entries = self.graph.jacobian(rows, wrt)?;
+        self.jacobians.insert(key, entries.clone());
+        Ok(entries)
+    }
 }
 
 /// Symbol layout while building: structure nodes first, then known variables.
@@ -575,6 +595,7 @@ impl Dae {
             y_start,
             known_start: values,
             index,
+            jacobians: HashMap::new(),
         })
     }
 

@@ -217,6 +217,40 @@ impl Simulation {
         })
     }
 
+    /// Give parameters new values and make the simulation ready to initialise again (a
+    /// parameter sweep reuses one compiled model). `values` are (variable of
+    /// `dae.model`, value); the caller is responsible for the values being consistent
+    /// (derived parameters recomputed) and for the model's structure not depending on
+    /// them (sizes, branches, fixed start values are fixed when the model is built).
+    pub fn set_parameters(&mut self, values: &[(flat::VarId, f64)]) -> Result<(), Diagnostic> {
+        let Some(sys) = self.sys.as_mut() else {
+            return Err(Diagnostic::new(
+                Code::Solver,
+                "this simulation has already run",
+            ));
+        };
+        for &(v, x) in values {
+            if let Some(slot) = self.dae.known_start.get_mut(v) {
+                *slot = x;
+            }
+            set_known(sys, v, x);
+        }
+        sys.frozen.initial = true;
+        sys.frozen.held = vec![false; sys.frozen.held.len()];
+        let pre = sys
+            .compiled
+            .pre_sources
+            .iter()
+            .map(|p| match p {
+                PreSource::Y(i) => self.dae.y_start.get(*i).copied().unwrap_or(0.0),
+                PreSource::Known(v) => self.dae.known_start.get(*v).copied().unwrap_or(0.0),
+            })
+            .collect();
+        sys.frozen.pre = pre;
+        self.last_state = None;
+        Ok(())
+    }
+
     /// Names of the output columns (after `time`).
     pub fn output_names(&self) -> Vec<String> {
         self.dae.outputs.iter().map(|o| o.0.clone()).collect()
