@@ -181,7 +181,91 @@ pub fn maximum_matching(
     adj: &[Vec<usize>],
     n_cols: usize,
 ) -> (Vec<Option<usize>>, Vec<Option<usize>>) {
-    matching(adj, n_cols, true)
+    hopcroft_karp(adj, n_cols)
+}
+
+/// Hopcroft–Karp: augment along many shortest paths per phase, O(E √V). The row-by-row
+/// search needed one long augmenting path per row on chains of 10⁴ components (quadratic).
+fn hopcroft_karp(adj: &[Vec<usize>], n_cols: usize) -> (Vec<Option<usize>>, Vec<Option<usize>>) {
+    const INF: usize = usize::MAX;
+    let n_rows = adj.len();
+    let mut row_of: Vec<Option<usize>> = vec![None; n_cols];
+    let mut col_of: Vec<Option<usize>> = vec![None; n_rows];
+    // Greedy start.
+    for (r, cols) in adj.iter().enumerate() {
+        if let Some(&c) = cols.iter().find(|c| row_of[**c].is_none()) {
+            row_of[c] = Some(r);
+            col_of[r] = Some(c);
+        }
+    }
+    let mut dist = vec![INF; n_rows];
+    let mut next_edge = vec![0usize; n_rows];
+    loop {
+        // BFS layers from the free rows over alternating paths.
+        let mut queue: Vec<usize> = Vec::new();
+        for r in 0..n_rows {
+            if col_of[r].is_none() {
+                dist[r] = 0;
+                queue.push(r);
+            } else {
+                dist[r] = INF;
+            }
+        }
+        let mut found = false;
+        let mut head = 0;
+        while head < queue.len() {
+            let r = queue[head];
+            head += 1;
+            for &c in &adj[r] {
+                match row_of[c] {
+                    None => found = true,
+                    Some(r2) if dist[r2] == INF => {
+                        dist[r2] = dist[r] + 1;
+                        queue.push(r2);
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+        if !found {
+            break;
+        }
+        // DFS along the layers from every free row; a row that leads nowhere is cut off.
+        next_edge.iter_mut().for_each(|k| *k = 0);
+        for start in 0..n_rows {
+            if col_of[start].is_some() {
+                continue;
+            }
+            let mut stack = vec![start];
+            let mut path: Vec<usize> = Vec::new();
+            while let Some(&u) = stack.last() {
+                if next_edge[u] >= adj[u].len() {
+                    dist[u] = INF;
+                    stack.pop();
+                    path.pop();
+                    continue;
+                }
+                let c = adj[u][next_edge[u]];
+                next_edge[u] += 1;
+                match row_of[c] {
+                    None => {
+                        path.push(c);
+                        for (r, c) in stack.iter().zip(&path) {
+                            row_of[*c] = Some(*r);
+                            col_of[*r] = Some(*c);
+                        }
+                        break;
+                    }
+                    Some(r2) if dist[r2] != INF && dist[r2] == dist[u] + 1 => {
+                        path.push(c);
+                        stack.push(r2);
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+    }
+    (col_of, row_of)
 }
 
 /// A maximum matching that favours earlier rows: rows are taken in order and a row once
@@ -209,6 +293,26 @@ fn matching(
         }
     }
     let mut visited = vec![usize::MAX; n_cols];
+    // A failed search's columns stay dead: an augmentation elsewhere cannot pass through
+    // them (from any of them every reachable column was visited and matched), so no
+    // later search can end through them either. Without this, every row that cannot be
+    // matched (surplus optional equations) searched the whole graph again.
+    const DEAD: usize = usize::MAX - 1;
+    // Lookahead (Duff's MC21): each row's free columns are searched from where the last
+    // search stopped, so finding a free column costs O(edges) over the whole matching and
+    // a path ends as soon as a row on it has a free column, instead of going deep first
+    // (quadratic on long chains of equations).
+    let mut free_from = vec![0usize; adj.len()];
+    let mut free_column = |r: usize, row_of: &[Option<usize>], visited: &[usize], start: usize| {
+        while free_from[r] < adj[r].len() {
+            let c = adj[r][free_from[r]];
+            if row_of[c].is_none() && visited[c] != start {
+                return Some(c);
+            }
+            free_from[r] += 1;
+        }
+        None
+    };
     for start in 0..adj.len() {
         if col_of[start].is_some() {
             continue;
@@ -216,8 +320,17 @@ fn matching(
         // DFS over rows; stack of (row, next edge index); parent column per row on path.
         let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
         let mut path_cols: Vec<usize> = Vec::new();
+        let mut touched: Vec<usize> = Vec::new();
         let mut found = false;
         while let Some(&mut (r, ref mut k)) = stack.last_mut() {
+            if *k == 0 {
+                if let Some(c) = free_column(r, &row_of, &visited, start) {
+                    visited[c] = start;
+                    path_cols.push(c);
+                    found = true;
+                    break;
+                }
+            }
             if *k >= adj[r].len() {
                 stack.pop();
                 path_cols.pop();
@@ -225,10 +338,11 @@ fn matching(
             }
             let c = adj[r][*k];
             *k += 1;
-            if visited[c] == start {
+            if visited[c] == start || visited[c] == DEAD {
                 continue;
             }
             visited[c] = start;
+            touched.push(c);
             path_cols.push(c);
             match row_of[c] {
                 None => {
@@ -245,6 +359,10 @@ fn matching(
                 row_of[c] = Some(*r);
                 col_of[*r] = Some(c);
             }
+        } else {
+            for c in touched {
+                visited[c] = DEAD;
+            }
         }
     }
     (col_of, row_of)
@@ -253,6 +371,40 @@ fn matching(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Hopcroft–Karp against the row-by-row augmenting search (an independent algorithm)
+    /// on pseudo-random sparse graphs: the same matching size, and a valid matching.
+    #[test]
+    fn hopcroft_karp_matches_row_by_row_search() {
+        let mut seed = 12345u64;
+        let mut next = |m: usize| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) as usize) % m
+        };
+        for case in 0..200 {
+            let (rows, cols) = (1 + next(30), 1 + next(30));
+            let adj: Vec<Vec<usize>> = (0..rows)
+                .map(|_| {
+                    let mut r: Vec<usize> = (0..next(4)).map(|_| next(cols)).collect();
+                    r.sort_unstable();
+                    r.dedup();
+                    r
+                })
+                .collect();
+            let (hk, hk_cols) = hopcroft_karp(&adj, cols);
+            let (dfs, _) = matching(&adj, cols, true);
+            let size = |m: &[Option<usize>]| m.iter().filter(|x| x.is_some()).count();
+            assert_eq!(size(&hk), size(&dfs), "case {case}: {adj:?}");
+            for (r, c) in hk.iter().enumerate() {
+                if let Some(c) = c {
+                    assert!(adj[r].contains(c));
+                    assert_eq!(hk_cols[*c], Some(r));
+                }
+            }
+        }
+    }
 
     #[test]
     fn matching_finds_augmenting_paths() {

@@ -174,7 +174,7 @@ impl<'a> Flattener<'a> {
             Node::Var(v) => vec![(prefix, *v)],
             Node::Array(dims, items) => {
                 let mut out = Vec::new();
-                for (idx, it) in super::indices(dims).iter().zip(items) {
+                for (idx, it) in super::indices(dims).iter().zip(items.iter()) {
                     out.extend(self.leaves(it, format!("{prefix}{}", super::index_suffix(idx)))?);
                 }
                 out

@@ -136,16 +136,22 @@ impl<'a> Flattener<'a> {
             } => {
                 let mut conds = Vec::new();
                 let mut vals = Vec::new();
-                for (c, v) in branches {
-                    let c = self.translate(c, scope, iters)?;
+                for (c_ast, v) in branches {
+                    let c = self.translate(c_ast, scope, iters)?;
                     let c = self.expect_scalar(&c, "an `if` condition", span)?;
                     // A condition known now selects its branch at once.
-                    if let Ok(Value::Bool(known)) = self.eval_flat(&c) {
-                        if known && conds.is_empty() {
+                    match self.eval_flat(&c) {
+                        Ok(Value::Bool(true)) if conds.is_empty() => {
                             return self.translate(v, scope, iters);
                         }
-                        if !known {
-                            continue;
+                        Ok(Value::Bool(false)) => continue,
+                        Ok(Value::Bool(true)) | Err(_) => {}
+                        Ok(other) => {
+                            return Err(Diagnostic::new(
+                                Code::TypeMismatch,
+                                format!("an `if` condition must be Boolean, not {other}"),
+                            )
+                            .at(c_ast.span))
                         }
                     }
                     conds.push(c);
@@ -418,7 +424,7 @@ impl<'a> Flattener<'a> {
                 let mut all_dims = dims.clone();
                 let mut elems = Vec::new();
                 let mut inner: Option<Vec<usize>> = None;
-                for it in items {
+                for it in items.iter() {
                     let v = self.node_value(it, r)?;
                     let d = v.dims();
                     if let Some(prev) = &inner {
@@ -578,10 +584,10 @@ impl<'a> Flattener<'a> {
             },
             Node::Array(dims, items) => {
                 let items = items
-                    .into_iter()
-                    .map(|n| self.member_node(n, p))
+                    .iter()
+                    .map(|n| self.member_node(n.clone(), p))
                     .collect::<Result<Vec<_>, _>>()?;
-                Ok(Node::Array(dims, items))
+                Ok(Node::Array(dims, std::rc::Rc::new(items)))
             }
             Node::Var(v) => {
                 let name = self.model.variables[v].name.clone();
@@ -701,7 +707,7 @@ impl<'a> Flattener<'a> {
                 .pop()
                 .ok_or_else(|| Diagnostic::new(Code::BadSubscript, "empty selection").at(span));
         }
-        Ok(Node::Array(new_dims, out))
+        Ok(Node::Array(new_dims, std::rc::Rc::new(out)))
     }
 }
 

@@ -44,7 +44,9 @@ pub struct Override {
 pub(crate) enum Node {
     Var(VarId),
     Inst(InstanceId),
-    Array(Vec<usize>, Vec<Node>),
+    /// Elements shared: slots hand out clones of their node at every reference, and an
+    /// array of 10⁴ components must not be copied each time.
+    Array(Vec<usize>, std::rc::Rc<Vec<Node>>),
 }
 
 #[derive(Debug, Clone)]
@@ -141,8 +143,6 @@ pub(crate) struct Flattener<'a> {
     depth: usize,
     /// Variables of components whose instantiation failed (no follow-on E211).
     failed_vars: std::collections::HashSet<VarId>,
-    /// First variable created by the slot being instantiated.
-    failed_from: Option<usize>,
 }
 
 /// Depth of nested component instantiation beyond which a model is taken as recursive.
@@ -166,7 +166,6 @@ pub fn flatten(
         functions: Default::default(),
         depth: 0,
         failed_vars: Default::default(),
-        failed_from: None,
     };
     f.run(model, overrides);
     if !f.errors.is_empty() {
@@ -547,9 +546,7 @@ impl<'a> Flattener<'a> {
                     *s = Slot::Busy(decl.comp.name.span);
                 }
                 let before = self.model.variables.len();
-                let outer = self.failed_from.replace(before);
                 let r = self.instantiate(inst, &decl);
-                self.failed_from = outer;
                 match r {
                     Ok(Some(node)) => Ok(Some(node)),
                     Ok(None) => {
@@ -563,8 +560,7 @@ impl<'a> Flattener<'a> {
                             *s = Slot::Failed;
                         }
                         // Its variables' missing values are consequences, not new errors.
-                        let first = self.failed_from.unwrap_or(self.model.variables.len());
-                        self.failed_vars.extend(first..self.model.variables.len());
+                        self.failed_vars.extend(before..self.model.variables.len());
                         Err(d)
                     }
                 }
@@ -716,9 +712,11 @@ impl<'a> Flattener<'a> {
             items.push(Node::Inst(id));
         }
         let node = if dims.is_empty() {
-            items.pop().unwrap_or(Node::Array(vec![0], vec![]))
+            items
+                .pop()
+                .unwrap_or(Node::Array(vec![0], std::rc::Rc::new(vec![])))
         } else {
-            Node::Array(dims.to_vec(), items)
+            Node::Array(dims.to_vec(), std::rc::Rc::new(items))
         };
         self.set_slot(parent, &info.name, node.clone());
         for id in ids {
@@ -990,14 +988,12 @@ impl<'a> Flattener<'a> {
                 var.variability,
                 Variability::Parameter | Variability::Constant
             ) || self.meta[v].hidden
+                || self.failed_vars.contains(&v)
             {
+                // (A failed component's values are consequences, not new errors.)
                 continue;
             }
-            if var.binding.is_none()
-                && var.start.is_none()
-                && var.fixed != Some(false)
-                && !self.failed_vars.contains(&v)
-            {
+            if var.binding.is_none() && var.start.is_none() && var.fixed != Some(false) {
                 let (name, span) = (var.name.clone(), var.span);
                 self.errors.push(
                     Diagnostic::new(Code::MissingValue, format!("parameter `{name}` has no value"))
@@ -1104,7 +1100,7 @@ impl<'a> Flattener<'a> {
         } else {
             Node::Array(
                 dims.to_vec(),
-                vars.iter().map(|(v, _)| Node::Var(*v)).collect(),
+                std::rc::Rc::new(vars.iter().map(|(v, _)| Node::Var(*v)).collect()),
             )
         };
         self.set_slot(inst, &info.name, node.clone());
@@ -1184,7 +1180,7 @@ impl<'a> Flattener<'a> {
                     stride /= dims[k].max(1);
                     if *i == 0 || *i > dims[k] {
                         return Err(Diagnostic::new(
-                            Code::BadSubscript,
+                            Code::TypeMismatch,
                             format!(
                                 "the value has size {} in dimension {} but element {} is needed",
                                 dims[k],

@@ -38,9 +38,11 @@ pub fn select_dummies(
         .collect();
     // Candidates: the highest derivatives (order >= 1) appearing in them.
     let mut z: Vec<usize> = Vec::new();
+    let mut in_z = vec![false; s.vars.len()];
     for &e in &g {
         for &v in &s.eqs[e] {
-            if s.der_of[v].is_none() && s.vars[v].1 >= 1 && !z.contains(&v) {
+            if s.der_of[v].is_none() && s.vars[v].1 >= 1 && !in_z[v] {
+                in_z[v] = true;
                 z.push(v);
             }
         }
@@ -89,7 +91,9 @@ fn predecessors(s: &Structure) -> Vec<Option<usize>> {
 }
 
 /// Pick |g| columns of ∂g/∂z forming a nonsingular matrix (Gaussian elimination with
-/// column order by preference, row pivoting by magnitude).
+/// column order by preference, row pivoting by magnitude). The matrix is kept sparse
+/// (rows as column -> value maps, plus the rows of every column), so a level of 10⁴
+/// constraints in a chain costs about its nonzeros and fill-in, not |g|·|z|.
 fn choose_columns(
     g: &[usize],
     z: &[usize],
@@ -97,36 +101,42 @@ fn choose_columns(
     jac: &mut dyn FnMut(usize, usize) -> f64,
     preference: &dyn Fn(usize) -> i32,
 ) -> Result<Vec<usize>, SelectionError> {
+    use std::collections::{BTreeMap, BTreeSet, HashMap};
     if z.len() < g.len() {
         return Err(SelectionError {
             equations: g.to_vec(),
         });
     }
-    let mut a: Vec<Vec<f64>> = g
+    let column: HashMap<usize, usize> = z.iter().enumerate().map(|(c, &v)| (v, c)).collect();
+    let mut rows: Vec<BTreeMap<usize, f64>> = Vec::with_capacity(g.len());
+    let mut col_rows: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); z.len()];
+    for (r, &e) in g.iter().enumerate() {
+        let mut row = BTreeMap::new();
+        for &v in &s.eqs[e] {
+            if let Some(&c) = column.get(&v) {
+                let x = jac(e, v);
+                if x != 0.0 {
+                    row.insert(c, x);
+                    col_rows[c].insert(r);
+                }
+            }
+        }
+        rows.push(row);
+    }
+    let scale = rows
         .iter()
-        .map(|&e| {
-            z.iter()
-                .map(|&v| {
-                    if s.eqs[e].contains(&v) {
-                        jac(e, v)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    let scale = a
-        .iter()
-        .flatten()
+        .flat_map(|r| r.values())
         .fold(0.0f64, |m, x| m.max(x.abs()))
         .max(1e-300);
     let tol = 1e-10 * scale;
     // Columns least wanted as states first; then by column magnitude (larger first).
+    let mut norms = vec![0.0f64; z.len()];
+    for row in &rows {
+        for (&c, x) in row {
+            norms[c] = norms[c].max(x.abs());
+        }
+    }
     let mut order: Vec<usize> = (0..z.len()).collect();
-    let norms: Vec<f64> = (0..z.len())
-        .map(|c| a.iter().map(|r| r[c].abs()).fold(0.0, f64::max))
-        .collect();
     order.sort_by(|&x, &y| {
         preference(s.vars[z[x]].0)
             .cmp(&preference(s.vars[z[y]].0))
@@ -143,29 +153,43 @@ fn choose_columns(
         if chosen.len() == g.len() {
             break;
         }
-        let pivot = (0..g.len()).filter(|r| !row_used[*r]).max_by(|&p, &q| {
-            a[p][c]
-                .abs()
-                .partial_cmp(&a[q][c].abs())
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-        let Some(p) = pivot else { break };
-        if a[p][c].abs() <= tol {
+        // The unused row with the largest |a[r][c]| (the last of equals, in row order).
+        let pivot = col_rows[c]
+            .iter()
+            .copied()
+            .filter(|r| !row_used[*r])
+            .max_by(|&p, &q| {
+                let (a, b) = (rows[p][&c].abs(), rows[q][&c].abs());
+                a.partial_cmp(&b).unwrap_or(std::cmp::Ordering::Equal)
+            });
+        let Some(p) = pivot else { continue };
+        if rows[p][&c].abs() <= tol {
             continue;
         }
         row_used[p] = true;
         chosen.push(z[c]);
-        let pivot_row = a[p].clone();
-        for (r, row) in a.iter_mut().enumerate() {
-            if r == p || row_used[r] {
+        let pivot_row = rows[p].clone();
+        let pivot_value = pivot_row[&c];
+        let targets: Vec<usize> = col_rows[c]
+            .iter()
+            .copied()
+            .filter(|&r| r != p && !row_used[r])
+            .collect();
+        for r in targets {
+            let f = rows[r][&c] / pivot_value;
+            if f == 0.0 {
                 continue;
             }
-            let f = row[c] / pivot_row[c];
-            if f != 0.0 {
-                for (x, y) in row.iter_mut().zip(&pivot_row) {
-                    *x -= f * y;
+            for (&k, &y) in &pivot_row {
+                if k == c {
+                    continue;
                 }
+                let entry = rows[r].entry(k).or_insert(0.0);
+                *entry -= f * y;
+                col_rows[k].insert(r);
             }
+            rows[r].remove(&c);
+            col_rows[c].remove(&r);
         }
     }
     if chosen.len() < g.len() {
