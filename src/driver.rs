@@ -102,6 +102,7 @@ pub fn load(req: &ModelRequest) -> (Library, Result<ClassId, Vec<Diagnostic>>) {
 
 /// Load, choose and flatten. The library is returned for rendering diagnostics.
 pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Diagnostic>>) {
+    let start = std::time::Instant::now();
     let (mut lib, chosen) = load(req);
     let model = match chosen {
         Ok(m) => m,
@@ -111,7 +112,9 @@ pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Di
         Ok(o) => o,
         Err(e) => return (lib, Err(e)),
     };
+    let start = crate::timing::record("parse", start);
     let flat = flatten::flatten(&mut lib, model, &overrides);
+    crate::timing::record("flatten", start);
     let flat = match flat {
         Ok(f) if lib.load_errors.is_empty() => Ok(f),
         Ok(_) => Err(std::mem::take(&mut lib.load_errors)),

@@ -20,3 +20,4 @@ pub mod solve;
 pub mod structure;
 pub mod sweep;
 pub mod syntax;
+pub mod timing;

@@ -35,7 +35,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Parse and flatten a model, and check that it has as many equations as unknowns.
-    Check(ModelArgs),
+    Check(CheckArgs),
     /// Print the flat model (dotted names, scalar equations) as Modelica-like text.
     Flatten {
         #[command(flatten)]
@@ -224,6 +224,15 @@ struct LinearizeArgs {
 }
 
 #[derive(Args)]
+struct CheckArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Print the wall time of each phase, the sizes and the peak memory to stderr.
+    #[arg(long)]
+    timings: bool,
+}
+
+#[derive(Args)]
 struct SimulateArgs {
     #[command(flatten)]
     model: ModelArgs,
@@ -251,6 +260,9 @@ struct SimulateArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Print the wall time of each phase, the sizes and the peak memory to stderr.
+    #[arg(long)]
+    timings: bool,
 }
 
 #[derive(Args)]
@@ -390,16 +402,23 @@ fn run() -> ExitCode {
     }
 }
 
-fn check(args: &ModelArgs) -> ExitCode {
+fn check(cargs: &CheckArgs) -> ExitCode {
+    let args = &cargs.model;
+    let started = std::time::Instant::now();
+    if cargs.timings {
+        oleo::timing::enable();
+    }
     let (lib, flat) = driver::flatten_request(&request!(args));
     let flat = match flat {
         Ok(f) => f,
         Err(errs) => return report(&lib.sources, &errs),
     };
+    let t_balance = std::time::Instant::now();
     let b = match check_balance(&flat) {
         Ok(b) => b,
         Err(errs) => return report(&lib.sources, &errs),
     };
+    oleo::timing::record("balance", t_balance);
     let params = flat
         .variables
         .iter()
@@ -416,7 +435,19 @@ fn check(args: &ModelArgs) -> ExitCode {
     // Structural analysis as the simulator does it: index, states, algebraic loops.
     match oleo::solve::dae::Dae::build(&flat) {
         Ok(dae) => {
+            let t_blt = std::time::Instant::now();
             let r = dae.report();
+            oleo::timing::record("blt", t_blt);
+            if cargs.timings {
+                print_timings(
+                    started,
+                    &[
+                        ("equations", b.equations),
+                        ("unknowns", dae.y.len()),
+                        ("states", r.states.len()),
+                    ],
+                );
+            }
             let shown: Vec<&str> = r.states.iter().take(12).map(String::as_str).collect();
             let more = if r.states.len() > 12 { ", ..." } else { "" };
             out!(
@@ -514,6 +545,10 @@ impl oleo::solve::simulate::Sink for CsvSink {
 }
 
 fn simulate(args: &SimulateArgs) -> ExitCode {
+    let started = std::time::Instant::now();
+    if args.timings {
+        oleo::timing::enable();
+    }
     let (lib, flat) = driver::flatten_request(&request!(args.model));
     let flat = match flat {
         Ok(f) => f,
@@ -598,6 +633,20 @@ fn simulate(args: &SimulateArgs) -> ExitCode {
             return report(&lib.sources, &[e.into()]);
         }
     }
+    if args.timings {
+        let equations = check_balance(&flat).map(|b| b.equations).unwrap_or(0);
+        print_timings(
+            started,
+            &[
+                ("equations", equations),
+                ("unknowns", stats.unknowns),
+                ("states", stats.states),
+                ("steps", stats.steps.max(0) as usize),
+                ("residual_evals", stats.residual_evals.max(0) as usize),
+                ("jacobian_evals", stats.jacobian_evals.max(0) as usize),
+            ],
+        );
+    }
     if !args.quiet {
         eprintln!(
             "{}: {} rows to {} ({} unknowns, {} states, index {}, {} steps, {} events)",
@@ -612,6 +661,26 @@ fn simulate(args: &SimulateArgs) -> ExitCode {
         );
     }
     ExitCode::SUCCESS
+}
+
+/// `--timings`: one `timing PHASE SECONDS s` line per recorded phase, then the sizes
+/// (`timing NAME COUNT`) and the peak resident memory (`timing peak_rss KB kB`, Linux).
+fn print_timings(started: std::time::Instant, counts: &[(&str, usize)]) {
+    for (phase, secs) in oleo::timing::take() {
+        eprintln!("timing {phase} {secs:.6} s");
+    }
+    eprintln!("timing total {:.6} s", started.elapsed().as_secs_f64());
+    for (name, n) in counts {
+        eprintln!("timing {name} {n}");
+    }
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    let hwm = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok());
+    if let Some(kb) = hwm {
+        eprintln!("timing peak_rss {kb} kB");
+    }
 }
 
 /// No rows kept: for simulating to an operating point.

@@ -173,6 +173,7 @@ fn expr_err(e: crate::expr::ExprError, span: Span) -> Vec<Diagnostic> {
 impl Dae {
     /// Build the DAE of a flat model.
     pub fn build(flat: &FlatModel) -> Result<Dae, Vec<Diagnostic>> {
+        let start = std::time::Instant::now();
         let (expanded, sampled) = super::sample::expand_samples(flat);
         let expanded = super::inline::inline_functions(&expanded);
         let flat = &expanded;
@@ -180,12 +181,14 @@ impl Dae {
             model: m,
             eliminated,
         } = structure::eliminate_aliases(flat);
+        let start = crate::timing::record("alias", start);
         let mut is_eliminated = vec![false; m.variables.len()];
         for (v, _) in &eliminated {
             is_eliminated[*v] = true;
         }
         let split = structure::split(&m, &is_eliminated)?;
         let (st, _assign) = structure::reduce_index(&m, &split)?;
+        let start = crate::timing::record("index", start);
         let lay = Layout {
             n_nodes: st.vars.len() as u32,
         };
@@ -274,6 +277,7 @@ impl Dae {
             residual.push(d);
         }
 
+        let start = crate::timing::record("residuals", start);
         // Dummy derivatives, with the Jacobian at the start point.
         let node_start: Vec<f64> = st
             .vars
@@ -317,6 +321,7 @@ impl Dae {
             }
             vec![d.with_help("check the start values: a constraint that is singular at the start point (e.g. a pendulum started exactly horizontal with y fixed) needs different start values")]
         })?;
+        let start = crate::timing::record("dummy", start);
 
         // Layout of y.
         let velocity_names = velocity_names(&m, &split.unknowns);
@@ -576,6 +581,7 @@ impl Dae {
             .map(|e| if e.order == 0 { values[e.var] } else { 0.0 })
             .collect();
         let index = st.eq_origin.iter().map(|(_, t)| *t).max().unwrap_or(0) + 1;
+        crate::timing::record("dae", start);
         Ok(Dae {
             graph: g,
             model: m,
@@ -610,6 +616,17 @@ impl Dae {
     }
 
     /// Human description of residual `i`.
+    /// Source span of the equation behind residual `i` (none for link equations
+    /// `v = der(x)` that index reduction added).
+    pub fn residual_span(&self, i: usize) -> Option<Span> {
+        match self.origins.get(i)? {
+            ResidualOrigin::Equation { equation, .. } => {
+                self.model.equations.get(*equation).map(|e| e.origin().span)
+            }
+            ResidualOrigin::Link { .. } => None,
+        }
+    }
+
     pub fn describe_residual(&self, i: usize) -> String {
         match &self.origins[i] {
             ResidualOrigin::Equation { equation, times } => {

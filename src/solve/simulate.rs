@@ -92,6 +92,7 @@ impl Simulation {
     /// Build and compile a flat model.
     pub fn new(flat: &FlatModel) -> Result<Simulation, Vec<Diagnostic>> {
         let mut dae = Dae::build(flat)?;
+        let start = std::time::Instant::now();
         let mut when_nodes = Vec::new();
         let mut conds = Vec::new();
         let mut action_nodes = Vec::new();
@@ -153,7 +154,9 @@ impl Simulation {
             let interp = super::functions::Interpreter::new(&dae.model, dae.graph.functions());
             sys.functions = Some(std::rc::Rc::new(interp));
         }
+        let start = crate::timing::record("compile", start);
         let init = init::prepare(&mut dae, &sys)?;
+        crate::timing::record("init-setup", start);
         Ok(Simulation {
             last_state: None,
             n_outputs: outputs.len(),
@@ -274,7 +277,9 @@ impl Simulation {
         }
         let n = self.dae.y.len();
         let t0 = opts.start;
+        let start = std::time::Instant::now();
         let (mut y, mut yp) = self.initialize_system(&mut sys, t0)?;
+        let start = crate::timing::record("init", start);
         let mut when_prev = self.when_values(&mut sys, t0, &y, &yp);
         sink.header(&self.output_names()).map_err(|d| vec![d])?;
         let mut stats = RunStats {
@@ -413,6 +418,7 @@ impl Simulation {
                 }
             }
         }
+        crate::timing::record("integrate", start);
         let (tf, yf, ypf) = (ida.t(), ida.y().to_vec(), ida.yp().to_vec());
         self.last_state = Some(OperatingState::capture(ida.system(), tf, &yf, &ypf));
         let st = ida.stats();
