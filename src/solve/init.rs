@@ -239,7 +239,22 @@ fn newton(
             .map_err(|e| e.to_string())
     };
     if let Err(e) = eval(sys, y, yp, &mut g, &mut scratch) {
-        return Err(vec![Diagnostic::new(Code::Initialization, format!("the equations cannot be evaluated at the start values: {e}")).with_help("give start values that keep every expression defined (no division by zero, no sqrt/log of negatives)")]);
+        let mut d = Diagnostic::new(
+            Code::Initialization,
+            format!("the equations cannot be evaluated at the start values: {e}"),
+        );
+        // Name the first equation whose value is not finite, with its location.
+        if let Some(r) = g.iter().position(|v| !v.is_finite()) {
+            let (what, span) = row_origin(problem, dae, r);
+            d.message = format!(
+                "the equations cannot be evaluated at the start values: `{what}` gives {}",
+                g[r]
+            );
+            if let Some(span) = span {
+                d = d.at(span);
+            }
+        }
+        return Err(vec![d.with_help("give start values that keep every expression defined (no division by zero, no sqrt/log of negatives)")]);
     }
     // Residuals come in their equations' units (N.m beside rad): measure progress in
     // rows scaled by the Jacobian's row sizes at the start, so no equation swamps the
@@ -380,8 +395,21 @@ fn jacobian(
     Ok(jm)
 }
 
-fn not_converged(problem: &InitProblem, dae: &Dae, g: &[f64], why: &str) -> Diagnostic {
+/// Text and source span of row `r` of the initial system: a DAE residual, then the
+/// initial conditions.
+fn row_origin(problem: &InitProblem, dae: &Dae, r: usize) -> (String, Option<Span>) {
     let n = dae.residuals.len();
+    if r < n {
+        (dae.describe_residual(r), dae.residual_span(r))
+    } else {
+        (
+            problem.labels.get(r - n).cloned().unwrap_or_default(),
+            problem.spans.get(r - n).copied(),
+        )
+    }
+}
+
+fn not_converged(problem: &InitProblem, dae: &Dae, g: &[f64], why: &str) -> Diagnostic {
     let mut worst: Vec<usize> = (0..g.len()).collect();
     worst.sort_by(|a, b| {
         g[*b]
@@ -394,15 +422,13 @@ fn not_converged(problem: &InitProblem, dae: &Dae, g: &[f64], why: &str) -> Diag
         format!("initialisation failed: {why}"),
     );
     for &r in worst.iter().take(5).filter(|r| g[**r] != 0.0) {
-        let what = if r < n {
-            dae.describe_residual(r)
-        } else {
-            problem.labels[r - n].clone()
-        };
+        let (what, span) = row_origin(problem, dae, r);
+        if d.span.is_none() {
+            if let Some(span) = span {
+                d = d.at(span);
+            }
+        }
         d = d.note(format!("residual {:.3e} in: {what}", g[r]));
-    }
-    if let Some(span) = problem.spans.first() {
-        let _ = span;
     }
     d.with_help(
         "better start values (`start = ...`) for the variables of these equations usually help",

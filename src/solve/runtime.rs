@@ -78,6 +78,8 @@ pub struct System {
     jac_values: Vec<f64>,
     /// Last evaluation failure, for messages.
     pub last_error: Option<EvalError>,
+    /// The last residual failure at a finite point, for messages (see `residual`).
+    blame: Option<String>,
 }
 
 impl Compiled {
@@ -193,6 +195,7 @@ impl System {
             scratch: Vec::new(),
             jac_values: vec![0.0; nj],
             last_error: None,
+            blame: None,
         }
     }
 
@@ -328,7 +331,21 @@ impl DaeSystem for System {
         let res = self.eval_residual(t, y, yp, r);
         res.map_err(|e| {
             self.last_error = Some(e.clone());
-            recoverable(e, &self.compiled.residual_text)
+            let err = recoverable(e, &self.compiled.residual_text);
+            // Once IDA's own iterate is NaN (its step size collapsed after repeated
+            // failures), every residual is NaN: keep blaming the equation that failed
+            // first, at a point where y and y' were still finite.
+            let finite = y.iter().chain(yp).all(|v| v.is_finite());
+            match (&err, finite, &self.blame) {
+                (ResidualError::Recoverable(m), true, _) => {
+                    self.blame = Some(format!("{m} at t = {t}"));
+                    err
+                }
+                (_, false, Some(b)) => ResidualError::Recoverable(format!(
+                    "{b} (then the solver's iterate became non-finite)"
+                )),
+                _ => err,
+            }
         })
     }
 

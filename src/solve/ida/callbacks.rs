@@ -4,7 +4,8 @@
 //! - it recovers `&mut Shared<S>` from the `user_data` pointer (a [`Pinned`](super::owners::Pinned)
 //!   allocation that outlives the IDA memory);
 //! - it runs user code inside `catch_unwind`, so a panic becomes a fatal return code with
-//!   the panic text recorded, never an unwind across the C frames;
+//!   the panic text recorded, never an unwind across the C frames (and the glue around it
+//!   is guarded too, by [`trampoline`]);
 //! - it maps `ResidualError::Recoverable` to `1` (IDA retries with a smaller step) and
 //!   `Fatal` (or a panic) to `-1` (IDA stops), and keeps the message for the `IdaError`.
 
@@ -91,6 +92,12 @@ fn panic_text(payload: &(dyn Any + Send)) -> String {
     }
 }
 
+/// Run a whole trampoline body; a panic outside the user code (in the glue itself) is a
+/// fatal `-1`, never an unwind across C frames.
+fn trampoline(f: impl FnOnce() -> c_int) -> c_int {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(-1)
+}
+
 /// # Safety
 /// `user_data` must be the `Shared<S>` registered with `IDASetUserData`.
 unsafe fn shared<'a, S>(user_data: *mut c_void) -> Option<&'a mut Shared<S>> {
@@ -105,16 +112,20 @@ pub(crate) unsafe extern "C" fn residual<S: DaeSystem>(
     r: sys::N_Vector,
     user_data: *mut c_void,
 ) -> c_int {
-    let Some(sh) = shared::<S>(user_data) else {
-        return -1;
-    };
-    let n = sh.n;
-    let (Some(y), Some(yp), Some(r)) = (slice_of(y, n), slice_of(yp, n), slice_of_mut(r, n)) else {
-        return -1;
-    };
-    let system = &mut sh.system;
-    let outcome = guarded(|| system.residual(t, y, yp, r));
-    sh.return_code("residual", t, outcome)
+    // The whole body is guarded: nothing may unwind into IDA's C frames.
+    trampoline(|| {
+        let Some(sh) = shared::<S>(user_data) else {
+            return -1;
+        };
+        let n = sh.n;
+        let (Some(y), Some(yp), Some(r)) = (slice_of(y, n), slice_of(yp, n), slice_of_mut(r, n))
+        else {
+            return -1;
+        };
+        let system = &mut sh.system;
+        let outcome = guarded(|| system.residual(t, y, yp, r));
+        sh.return_code("residual", t, outcome)
+    })
 }
 
 /// `IDALsJacFn`: fill the iteration matrix through a [`JacobianSink`].
@@ -130,27 +141,30 @@ pub(crate) unsafe extern "C" fn jacobian<S: DaeSystem>(
     _tmp2: sys::N_Vector,
     _tmp3: sys::N_Vector,
 ) -> c_int {
-    let Some(sh) = shared::<S>(user_data) else {
-        return -1;
-    };
-    let n = sh.n;
-    let (Some(y), Some(yp)) = (slice_of(y, n), slice_of(yp, n)) else {
-        return -1;
-    };
-    let Shared {
-        system,
-        pattern,
-        matrix,
-        ..
-    } = &mut *sh;
-    let outcome = match make_sink(*matrix, jac, n, pattern.as_mut()) {
-        Err(m) => Outcome::Fatal(m),
-        Ok(mut sink) => match guarded(|| system.jacobian(t, cj, y, yp, &mut sink)) {
-            Outcome::Ok => sink.finish().map_or_else(Outcome::Fatal, |()| Outcome::Ok),
-            other => other,
-        },
-    };
-    sh.return_code("jacobian", t, outcome)
+    // The whole body is guarded: nothing may unwind into IDA's C frames.
+    trampoline(|| {
+        let Some(sh) = shared::<S>(user_data) else {
+            return -1;
+        };
+        let n = sh.n;
+        let (Some(y), Some(yp)) = (slice_of(y, n), slice_of(yp, n)) else {
+            return -1;
+        };
+        let Shared {
+            system,
+            pattern,
+            matrix,
+            ..
+        } = &mut *sh;
+        let outcome = match make_sink(*matrix, jac, n, pattern.as_mut()) {
+            Err(m) => Outcome::Fatal(m),
+            Ok(mut sink) => match guarded(|| system.jacobian(t, cj, y, yp, &mut sink)) {
+                Outcome::Ok => sink.finish().map_or_else(Outcome::Fatal, |()| Outcome::Ok),
+                other => other,
+            },
+        };
+        sh.return_code("jacobian", t, outcome)
+    })
 }
 
 /// Build the sink over IDA's (already zeroed) matrix.
@@ -208,23 +222,26 @@ pub(crate) unsafe extern "C" fn roots<S: DaeSystem>(
     gout: *mut sys::sunrealtype,
     user_data: *mut c_void,
 ) -> c_int {
-    let Some(sh) = shared::<S>(user_data) else {
-        return -1;
-    };
-    let (n, m) = (sh.n, sh.n_roots);
-    let (Some(y), Some(yp)) = (slice_of(y, n), slice_of(yp, n)) else {
-        return -1;
-    };
-    if gout.is_null() {
-        return -1;
-    }
-    let g = std::slice::from_raw_parts_mut(gout, m);
-    let system = &mut sh.system;
-    let outcome = match guarded(|| system.roots(t, y, yp, g)) {
-        Outcome::Recoverable(m) => Outcome::Fatal(m),
-        other => other,
-    };
-    sh.return_code("root function", t, outcome)
+    // The whole body is guarded: nothing may unwind into IDA's C frames.
+    trampoline(|| {
+        let Some(sh) = shared::<S>(user_data) else {
+            return -1;
+        };
+        let (n, m) = (sh.n, sh.n_roots);
+        let (Some(y), Some(yp)) = (slice_of(y, n), slice_of(yp, n)) else {
+            return -1;
+        };
+        if gout.is_null() {
+            return -1;
+        }
+        let g = std::slice::from_raw_parts_mut(gout, m);
+        let system = &mut sh.system;
+        let outcome = match guarded(|| system.roots(t, y, yp, g)) {
+            Outcome::Recoverable(m) => Outcome::Fatal(m),
+            other => other,
+        };
+        sh.return_code("root function", t, outcome)
+    })
 }
 
 /// `IDAErrHandlerFn` (SUNDIALS 6): keep IDA's messages instead of printing them to stderr.

@@ -1,0 +1,15 @@
+// oleo: linearize $FILE --at 2.5 --out $OUT/lin.json
+// exit: 1
+// code: E901
+// at: none
+// message: t=TIME
+// what: --at without t=
+model M
+  parameter Real k = 1;
+  input Real u;
+  Real x(start = 1, fixed = true);
+  output Real y;
+equation
+  der(x) = -k*x + u;
+  y = 2*x;
+end M;
