@@ -11,10 +11,9 @@
 
 mod components_common;
 
-use components_common::{check, root, simulate, Memory, Run};
+use components_common::{check, flatten, render, root, simulate, Memory, Run};
 use faer::Mat;
 use oleo::control::{eigenvalues, lqr_for, StateSpace, Weights};
-use oleo::driver::{flatten_request, ModelRequest};
 use oleo::linearize::{linearize, Linearization};
 use oleo::solve::simulate::Simulation;
 
@@ -96,16 +95,6 @@ impl Gear {
     }
 }
 
-fn request(file: &str, model: Option<&str>, params: &[&str]) -> ModelRequest {
-    ModelRequest {
-        file: root().join(file),
-        model: model.map(str::to_string),
-        params: params.iter().map(|s| s.to_string()).collect(),
-        ignore_env: true,
-        ..Default::default()
-    }
-}
-
 /// Linearise at the consistent initial point.
 fn lin_at_start(
     file: &str,
@@ -114,21 +103,28 @@ fn lin_at_start(
     inputs: &[&str],
     outputs: &[&str],
 ) -> Linearization {
-    let (lib, flat) = flatten_request(&request(file, model, params));
-    let show = |e: Vec<oleo::diagnostics::Diagnostic>| {
-        e.iter()
-            .map(|d| d.render_plain(&lib.sources))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
-    let flat = flat.unwrap_or_else(|e| panic!("{}", show(e)));
-    let mut sim = Simulation::new(&flat).unwrap_or_else(|e| panic!("{}", show(e)));
+    let (lib, flat) = flatten(file, model, params);
+    let mut sim = Simulation::new(&flat).unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
     let op = sim
         .initialize(0.0)
-        .unwrap_or_else(|e| panic!("{}", show(e)));
+        .unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
     let ins: Vec<String> = inputs.iter().map(|s| s.to_string()).collect();
     let outs: Vec<String> = outputs.iter().map(|s| s.to_string()).collect();
-    linearize(&mut sim.dae, &op, &ins, &outs).unwrap_or_else(|e| panic!("{}", show(e)))
+    linearize(&mut sim.dae, &op, &ins, &outs).unwrap_or_else(|e| panic!("{}", render(&lib, &e)))
+}
+
+/// The gear's (A, B) with input u and output psi, states in the given order.
+fn gear_state_space(a: &[Vec<f64>], b: &[Vec<f64>], states: Vec<String>) -> StateSpace {
+    StateSpace::from_rows(
+        a,
+        b,
+        &[vec![1.0, 0.0, 0.0]],
+        &[vec![0.0]],
+        states,
+        vec!["u".into()],
+        vec!["psi".into()],
+    )
+    .expect("state space")
 }
 
 fn mat(rows: &[Vec<f64>]) -> Mat<f64> {
@@ -242,29 +238,11 @@ fn linearisation_and_lqr_gain_match_the_hand_derived_gear() {
         assert!((row[0] - want[0]).abs() < 1e-12);
     }
     // The gear's default K in models/ShimmyLqr.mo is the q = 1000, r = 1 LQR gain.
-    let ss = StateSpace::from_rows(
-        &a,
-        &b,
-        &[vec![1.0, 0.0, 0.0]],
-        &[vec![0.0]],
-        l.states.clone(),
-        vec!["u".into()],
-        vec!["psi".into()],
-    )
-    .expect("state space");
+    let ss = gear_state_space(&a, &b, l.states.clone());
     let k = lqr_for(&ss, &Weights::Scalar { q: 1000.0, r: 1.0 })
         .expect("lqr")
         .k;
-    let (lib, flat) = flatten_request(&request("models/ShimmyLqr.mo", None, &[]));
-    let flat = flat.unwrap_or_else(|e| {
-        panic!(
-            "{}",
-            e.iter()
-                .map(|d| d.render_plain(&lib.sources))
-                .collect::<Vec<_>>()
-                .join("\n")
-        )
-    });
+    let (_, flat) = flatten("models/ShimmyLqr.mo", None, &[]);
     for j in 0..3 {
         let name = format!("K[1,{}]", j + 1);
         let v = flat
@@ -345,16 +323,7 @@ fn lqr_closed_loop_decays_at_the_hand_derived_rate() {
     // envelope decays with the slowest eigenvalue of A - B K of eq. 2.13.
     let gear = Gear::study(100.0);
     let (a, b) = gear.linear();
-    let ss = StateSpace::from_rows(
-        &a,
-        &b,
-        &[vec![1.0, 0.0, 0.0]],
-        &[vec![0.0]],
-        vec!["psi".into(), "y".into(), "omega".into()],
-        vec!["u".into()],
-        vec!["psi".into()],
-    )
-    .expect("state space");
+    let ss = gear_state_space(&a, &b, vec!["psi".into(), "y".into(), "omega".into()]);
     let lqr = lqr_for(&ss, &Weights::Scalar { q: 1000.0, r: 1.0 }).expect("lqr");
     let slowest = lqr
         .closed_loop_eigenvalues
@@ -500,16 +469,11 @@ fn lqr_gains_over_the_thesis_weights_match_scipy() {
             })
             .collect()
     };
-    let ss = StateSpace::from_rows(
+    let ss = gear_state_space(
         &rows("A"),
         &rows("B"),
-        &[vec![1.0, 0.0, 0.0]],
-        &[vec![0.0]],
         vec!["psi".into(), "y".into(), "omega".into()],
-        vec!["u".into()],
-        vec!["psi".into()],
-    )
-    .expect("state space");
+    );
     for case in doc["cases"].as_array().expect("cases") {
         let q = case["q"].as_f64().expect("q");
         let want: Vec<f64> = case["K"]

@@ -73,25 +73,36 @@ pub struct Run<'a> {
     pub tolerance: Option<f64>,
 }
 
-fn render(lib: &oleo::library::Library, e: &[Diagnostic]) -> String {
+pub fn render(lib: &oleo::library::Library, e: &[Diagnostic]) -> String {
     e.iter()
         .map(|d| d.render_plain(&lib.sources))
         .collect::<Vec<_>>()
         .join("\n")
 }
 
-/// Simulate `file` (relative to the crate root) as `run` says; panics with the rendered
-/// diagnostics on any failure.
-pub fn simulate(file: &str, run: Run<'_>) -> Memory {
+/// Flatten `file` (relative to the crate root) with `--param`-style overrides; panics with
+/// the rendered diagnostics on failure. The library is returned for rendering later ones.
+pub fn flatten(
+    file: &str,
+    model: Option<&str>,
+    params: &[&str],
+) -> (oleo::library::Library, oleo::flat::FlatModel) {
     let req = ModelRequest {
         file: root().join(file),
-        model: run.model.map(str::to_string),
-        params: run.params.iter().map(|s| s.to_string()).collect(),
+        model: model.map(str::to_string),
+        params: params.iter().map(|s| s.to_string()).collect(),
         ignore_env: true,
         ..Default::default()
     };
     let (lib, flat) = flatten_request(&req);
     let flat = flat.unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
+    (lib, flat)
+}
+
+/// Simulate `file` (relative to the crate root) as `run` says; panics with the rendered
+/// diagnostics on any failure.
+pub fn simulate(file: &str, run: Run<'_>) -> Memory {
+    let (lib, flat) = flatten(file, run.model, run.params);
     let mut sim = Simulation::new(&flat).unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
     let opts = SimOptions::from_experiment(&flat.experiment, run.stop, run.interval, run.tolerance);
     let mut mem = Memory::default();
