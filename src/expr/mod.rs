@@ -71,6 +71,7 @@ pub use crossings::Crossing;
 pub use eval::{Env, EvalError, EvalOptions, FunctionTable};
 pub use graph::{Call, CallId, ExprGraph, Node};
 pub use ops::{BinaryOp, RelOp, UnaryOp};
+pub use rewrite::SharedMemo;
 pub use tape::{CrossingTape, JacobianEntry, JacobianTape, Tape};
 
 /// A node of an [`ExprGraph`]. Ids are only meaningful for the graph that made them.

@@ -7,6 +7,12 @@ use super::graph::{Call, ExprGraph, Node};
 use super::hash::FxHashMap;
 use super::{Leaf, NodeId};
 
+/// The memo of [`ExprGraph::substitute_shared`]: what each node already became.
+#[derive(Debug, Default)]
+pub struct SharedMemo {
+    map: FxHashMap<NodeId, NodeId>,
+}
+
 impl ExprGraph {
     /// Replace leaves: `f(leaf)` gives the replacement, `None` keeps the leaf. Used to map
     /// aliases away, to turn `der(x)` into a derivative variable, or parameters into
@@ -26,6 +32,26 @@ impl ExprGraph {
             memo.insert(n, new);
         }
         memo[&e]
+    }
+
+    /// [`ExprGraph::substitute`] over many expressions with one memo, so a subexpression
+    /// they share is rebuilt once: linear in the graph rather than in roots × size. The
+    /// caller promises that `f` never changes its answer for a leaf already seen.
+    pub fn substitute_shared(
+        &mut self,
+        e: NodeId,
+        memo: &mut SharedMemo,
+        f: &mut dyn FnMut(Leaf) -> Option<NodeId>,
+    ) -> NodeId {
+        let pending = self.collect_pending(&[e], &|n| memo.map.contains_key(&n));
+        for n in pending {
+            let new = match self.node(n) {
+                Node::Leaf(l) => f(l).unwrap_or(n),
+                _ => self.rebuild(n, &memo.map, false),
+            };
+            memo.map.insert(n, new);
+        }
+        memo.map[&e]
     }
 
     /// The same expression with every relation live (memoised across calls).

@@ -121,6 +121,10 @@ pub struct Dae {
     /// Symbolic Jacobians already built, by rows and columns: a sweep linearises the
     /// same DAE at many points and needs them once.
     pub jacobians: HashMap<(Vec<NodeId>, Vec<Leaf>), Vec<crate::expr::JacobianEntry>>,
+    /// Algebraic unknowns solved symbolically and removed from `y` (see `eliminate`), in
+    /// solving order: the value's node and the equation it was solved from. Checked for
+    /// non-finite values so a failure still names that equation.
+    pub definitions: Vec<(NodeId, ResidualOrigin)>,
 }
 
 impl Dae {
@@ -602,6 +606,7 @@ impl Dae {
             known_start: values,
             index,
             jacobians: HashMap::new(),
+            definitions: Vec::new(),
         })
     }
 
@@ -615,11 +620,23 @@ impl Dae {
         Sym(self.y_base + i as u32)
     }
 
-    /// Human description of residual `i`.
     /// Source span of the equation behind residual `i` (none for link equations
     /// `v = der(x)` that index reduction added).
     pub fn residual_span(&self, i: usize) -> Option<Span> {
-        match self.origins.get(i)? {
+        self.origins.get(i).and_then(|o| self.origin_span(o))
+    }
+
+    /// Human description of residual `i`.
+    pub fn describe_residual(&self, i: usize) -> String {
+        self.origins
+            .get(i)
+            .map(|o| self.describe_origin(o))
+            .unwrap_or_default()
+    }
+
+    /// Source span of an equation (none for link equations).
+    pub fn origin_span(&self, origin: &ResidualOrigin) -> Option<Span> {
+        match origin {
             ResidualOrigin::Equation { equation, .. } => {
                 self.model.equations.get(*equation).map(|e| e.origin().span)
             }
@@ -627,14 +644,14 @@ impl Dae {
         }
     }
 
-    pub fn describe_residual(&self, i: usize) -> String {
-        match &self.origins[i] {
+    /// The equation's text, with how often it was differentiated.
+    pub fn describe_origin(&self, origin: &ResidualOrigin) -> String {
+        match origin {
             ResidualOrigin::Equation { equation, times } => {
-                let t = self
-                    .model
-                    .equation_text(&self.model.equations[*equation], "")
-                    .trim()
-                    .to_string();
+                let Some(eq) = self.model.equations.get(*equation) else {
+                    return String::new();
+                };
+                let t = self.model.equation_text(eq, "").trim().to_string();
                 match times {
                     0 => t,
                     1 => format!("d/dt of ({t})"),
@@ -642,7 +659,8 @@ impl Dae {
                 }
             }
             ResidualOrigin::Link { var, of } => {
-                format!("{} = der({})", self.y[*var].name, self.y[*of].name)
+                let name = |i: &usize| self.y.get(*i).map(|e| e.name.clone()).unwrap_or_default();
+                format!("{} = der({})", name(var), name(of))
             }
         }
     }

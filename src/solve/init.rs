@@ -280,8 +280,12 @@ fn newton(
     let tol = 1e-12 * scale;
     let mut f = norm(&g);
     let mut jm_first = Some(first);
+    // Converged when the residual is small and Newton's last step was too: a residual
+    // inside `tol` can still hide a variable far off when its equations are stiff in it
+    // (an orifice's pressure drop inside a flow balance), and IDA then fails to start.
+    let mut step_small = false;
     for iter in 0..100 {
-        if f <= tol {
+        if f <= tol && step_small {
             return Ok(());
         }
         let jm = match jm_first.take() {
@@ -292,6 +296,23 @@ fn newton(
         let rhs = Mat::<f64>::from_fn(m, 1, |i, _| -g[i]);
         let dx = jm.partial_piv_lu().solve(&rhs);
         let step: Vec<f64> = (0..m).map(|i| dx[(i, 0)]).collect();
+        if step.iter().any(|x| !x.is_finite()) && f <= tol {
+            return Ok(()); // consistent, at a point where the Jacobian is singular
+        }
+        step_small = (0..n)
+            .map(|i| step[i].abs() / (1.0 + y[i].abs()))
+            .chain(
+                problem
+                    .diff
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &i)| step[n + k].abs() / (1.0 + yp[i].abs())),
+            )
+            .fold(0.0f64, f64::max)
+            <= 1e-10;
+        if f <= tol && step_small {
+            return Ok(());
+        }
         if step.iter().any(|x| !x.is_finite()) {
             return Err(vec![not_converged(
                 problem,

@@ -1,4 +1,5 @@
 pub mod dae;
+pub mod eliminate;
 pub mod functions;
 pub mod ida;
 pub mod init;

@@ -38,7 +38,13 @@ pub struct Compiled {
     pub extra: HashMap<&'static str, Tape>,
     /// Readable text of each residual, for failure messages.
     pub residual_text: Vec<String>,
+    /// Readable text of the equation behind each eliminated unknown (`dae.definitions`,
+    /// whose values are the extra tape [`DEFINITIONS`]).
+    pub definition_text: Vec<String>,
 }
+
+/// The extra tape of the eliminated unknowns' values, in solving order.
+pub const DEFINITIONS: &str = "definitions";
 
 /// Values fixed between events, and work buffers.
 #[derive(Debug, Clone)]
@@ -159,8 +165,14 @@ impl Compiled {
             tapes.insert(*name, Tape::compile(&dae.graph, nodes, &inputs)?);
         }
         let residual_text = (0..n).map(|i| dae.describe_residual(i)).collect();
+        let definition_text = dae
+            .definitions
+            .iter()
+            .map(|(_, o)| dae.describe_origin(o))
+            .collect();
         Ok(Compiled {
             residual_text,
+            definition_text,
             n,
             inputs,
             known_vars,
@@ -236,6 +248,20 @@ impl System {
             Some(t_) => t_.eval_with(&self.buf, t, &opts, out, &mut self.scratch),
             None => Ok(()),
         }
+    }
+
+    /// The first eliminated unknown (index into `dae.definitions`) whose value at
+    /// (t, y, y') is not finite, with that value.
+    pub fn failed_definition(&mut self, t: f64, y: &[f64], yp: &[f64]) -> Option<(usize, f64)> {
+        let n = self.compiled.definition_text.len();
+        if n == 0 {
+            return None;
+        }
+        let mut out = vec![0.0; n];
+        // The tape reports the first non-finite output as an error; the values are
+        // written either way, and the first non-finite one in solving order is the cause.
+        let _ = self.eval_extra(DEFINITIONS, t, y, yp, &mut out);
+        out.iter().position(|v| !v.is_finite()).map(|k| (k, out[k]))
     }
 
     /// Crossing function values at (t, y, y').
@@ -331,7 +357,15 @@ impl DaeSystem for System {
         let res = self.eval_residual(t, y, yp, r);
         res.map_err(|e| {
             self.last_error = Some(e.clone());
-            let err = recoverable(e, &self.compiled.residual_text);
+            // A residual uses eliminated unknowns: the first of them (in solving order)
+            // that is not finite names the equation that really failed.
+            let err = match self.failed_definition(t, y, yp) {
+                Some((k, value)) => ResidualError::Recoverable(format!(
+                    "`{}` gives {value}",
+                    self.compiled.definition_text[k]
+                )),
+                None => recoverable(e, &self.compiled.residual_text),
+            };
             // Once IDA's own iterate is NaN (its step size collapsed after repeated
             // failures), every residual is NaN: keep blaming the equation that failed
             // first, at a point where y and y' were still finite.

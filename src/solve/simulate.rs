@@ -89,9 +89,25 @@ const OUTPUTS: &str = "outputs";
 const INITIAL: &str = "initial";
 
 impl Simulation {
-    /// Build and compile a flat model.
+    /// Build and compile a flat model, with the explicit algebraic unknowns eliminated
+    /// (unless the environment sets `OLEO_ELIMINATE=0`, for comparison and debugging).
     pub fn new(flat: &FlatModel) -> Result<Simulation, Vec<Diagnostic>> {
+        let eliminate = std::env::var("OLEO_ELIMINATE").map_or(true, |v| v != "0");
+        Simulation::with_elimination(flat, eliminate)
+    }
+
+    /// Build and compile a flat model; `eliminate` solves the explicit algebraic
+    /// unknowns symbolically so that IDA integrates only the rest (see `eliminate`).
+    pub fn with_elimination(
+        flat: &FlatModel,
+        eliminate: bool,
+    ) -> Result<Simulation, Vec<Diagnostic>> {
         let mut dae = Dae::build(flat)?;
+        if eliminate {
+            let start = std::time::Instant::now();
+            super::eliminate::eliminate_algebraic(&mut dae);
+            crate::timing::record("eliminate", start);
+        }
         let start = std::time::Instant::now();
         let mut when_nodes = Vec::new();
         let mut conds = Vec::new();
@@ -123,6 +139,10 @@ impl Simulation {
             (DISCRETE, discrete),
             (OUTPUTS, outputs.clone()),
             (INITIAL, initial),
+            (
+                super::runtime::DEFINITIONS,
+                dae.definitions.iter().map(|d| d.0).collect(),
+            ),
         ];
         let compiled = Compiled::new(&mut dae, &extra).map_err(|e| {
             vec![Diagnostic::new(
@@ -184,7 +204,9 @@ impl Simulation {
                 .relations_live(t0, &y, &yp)
                 .unwrap_or_else(|_| sys.frozen.held.clone());
             sys.frozen.held = held.clone();
-            init::solve(&self.init, &self.dae, sys, t0, &mut y, &mut yp)?;
+            if let Err(e) = init::solve(&self.init, &self.dae, sys, t0, &mut y, &mut yp) {
+                return Err(self.definition_failure(sys, t0, &y, &yp).unwrap_or(e));
+            }
             self.update_discrete(sys, t0, &y, &yp);
             let now = sys
                 .relations_live(t0, &y, &yp)
@@ -195,10 +217,38 @@ impl Simulation {
             sys.frozen.held = now.clone();
             last_held = Some(now);
         }
+        if let Some(e) = self.definition_failure(sys, t0, &y, &yp) {
+            return Err(e);
+        }
         sys.frozen.initial = false;
         self.set_pre(sys, &y);
         self.last_state = Some(OperatingState::capture(sys, t0, &y, &yp));
         Ok((y, yp))
+    }
+
+    /// An eliminated unknown that is not finite at the start, as the initialisation
+    /// error naming its equation (what the residual of that equation gave before it was
+    /// eliminated).
+    fn definition_failure(
+        &self,
+        sys: &mut System,
+        t0: f64,
+        y: &[f64],
+        yp: &[f64],
+    ) -> Option<Vec<Diagnostic>> {
+        let (k, value) = sys.failed_definition(t0, y, yp)?;
+        let (_, origin) = self.dae.definitions.get(k)?;
+        let what = self.dae.describe_origin(origin);
+        let mut d = Diagnostic::new(
+            Code::Initialization,
+            format!(
+                "the equations cannot be evaluated at the start values: `{what}` gives {value}"
+            ),
+        );
+        if let Some(span) = self.dae.origin_span(origin) {
+            d = d.at(span);
+        }
+        Some(vec![d.with_help("give start values that keep every expression defined (no division by zero, no sqrt/log of negatives)")])
     }
 
     /// Initialise only (no integration): the consistent initial point.
@@ -439,6 +489,29 @@ impl Simulation {
         stats: &mut RunStats,
     ) -> Result<(), Vec<Diagnostic>> {
         let (y, yp) = &project(&self.dae, sys, t, y, yp);
+        if let Some((k, value)) = sys.failed_definition(t, y, yp) {
+            // An eliminated unknown that only the results use: the run stops as it
+            // would have when its equation was a residual.
+            let what = self
+                .dae
+                .definitions
+                .get(k)
+                .map(|(_, o)| self.dae.describe_origin(o))
+                .unwrap_or_default();
+            let mut d = Diagnostic::new(
+                Code::Solver,
+                format!("the solver failed at t = {t}: `{what}` gives {value}"),
+            );
+            if let Some(span) = self
+                .dae
+                .definitions
+                .get(k)
+                .and_then(|(_, o)| self.dae.origin_span(o))
+            {
+                d = d.at(span);
+            }
+            return Err(vec![d.with_help("a finite escape time, a singularity or a discontinuity without an event are the usual causes; the results up to this time were written")]);
+        }
         let mut out = vec![0.0; self.n_outputs];
         if let Err(e) = sys.eval_extra(OUTPUTS, t, y, yp, &mut out) {
             // Keep going: a non-finite output is reported as such in the file.
