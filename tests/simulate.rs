@@ -4,10 +4,14 @@
 
 use std::path::Path;
 
+use oleo::diagnostics::Diagnostic;
 use oleo::driver::{flatten_request, ModelRequest};
+use oleo::flat::FlatModel;
+use oleo::library::Library;
 use oleo::output::read_csv;
 use oleo::solve::ida::LinearSolver;
-use oleo::solve::simulate::{SimOptions, Simulation};
+use oleo::solve::simulate::{OperatingState, SimOptions, Simulation};
+use oleo::solve::sparse_newton::LinearPath;
 
 mod components_common;
 use components_common::{root, Memory};
@@ -24,6 +28,18 @@ fn run_with(
     stop: Option<f64>,
     solver: LinearSolver,
 ) -> Memory {
+    let (lib, flat, mut sim) = build(file, params);
+    let mut opts = SimOptions::from_experiment(&flat.experiment, stop, None, tolerance);
+    opts.linear_solver = solver;
+    let mut mem = Memory::default();
+    sim.run(&opts, &mut mem)
+        .unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
+    mem
+}
+
+/// Flatten and compile `file` with `params` overrides, panicking with the rendered
+/// diagnostics.
+fn build(file: &str, params: &[&str]) -> (Library, FlatModel, Simulation) {
     let req = ModelRequest {
         file: root().join(file),
         params: params.iter().map(|s| s.to_string()).collect(),
@@ -31,37 +47,16 @@ fn run_with(
         ..Default::default()
     };
     let (lib, flat) = flatten_request(&req);
-    let flat = flat.unwrap_or_else(|e| {
-        panic!(
-            "{}",
-            e.iter()
-                .map(|d| d.render_plain(&lib.sources))
-                .collect::<Vec<_>>()
-                .join("\n")
-        )
-    });
-    let mut sim = Simulation::new(&flat).unwrap_or_else(|e| {
-        panic!(
-            "{}",
-            e.iter()
-                .map(|d| d.render_plain(&lib.sources))
-                .collect::<Vec<_>>()
-                .join("\n")
-        )
-    });
-    let mut opts = SimOptions::from_experiment(&flat.experiment, stop, None, tolerance);
-    opts.linear_solver = solver;
-    let mut mem = Memory::default();
-    sim.run(&opts, &mut mem).unwrap_or_else(|e| {
-        panic!(
-            "{}",
-            e.iter()
-                .map(|d| d.render_plain(&lib.sources))
-                .collect::<Vec<_>>()
-                .join("\n")
-        )
-    });
-    mem
+    let flat = flat.unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
+    let sim = Simulation::new(&flat).unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
+    (lib, flat, sim)
+}
+
+fn render(lib: &Library, e: &[Diagnostic]) -> String {
+    e.iter()
+        .map(|d| d.render_plain(&lib.sources))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 fn max_abs(v: &[f64]) -> f64 {
@@ -382,4 +377,77 @@ fn initialisation_takes_full_newton_steps_first() {
     let r = run("tests/sim/ProductStart.mo", &[], None, Some(0.1));
     assert_eq!((r.col("v_rel")[0], r.col("f")[0]), (-10.0, -250.0));
     assert!((r.col("p")[0] - 2500.0).abs() < 1e-9);
+}
+
+/// The consistent initial point of `file` with the initial system solved on `path`.
+fn initialised(file: &str, path: LinearPath) -> Result<OperatingState, String> {
+    let (lib, _, mut sim) = build(file, &[]);
+    sim.set_init_linear_path(path)
+        .unwrap_or_else(|e| panic!("{}", render(&lib, &[e])));
+    sim.initialize(0.0).map_err(|e| render(&lib, &e))
+}
+
+#[test]
+fn initialisation_is_the_same_on_dense_and_sparse_paths() {
+    // The same Newton iteration with two LU factorisations of the same matrix: the
+    // points agree to rounding (1e-12 of each value's size, plus 1e-12 absolute where a
+    // value is ~0). Models with initial equations, fixed starts on index-2/3 systems,
+    // products of unknowns that start at 0, homotopy, and a 299-row chain.
+    for file in [
+        "tests/sim/ProductStart.mo",
+        "tests/sim/SteadyStart.mo",
+        "tests/sim/LargeSlipStart.mo",
+        "tests/sim/HomotopyStart.mo",
+        "tests/sim/Pendulum.mo",
+        "tests/sim/RigidInertias.mo",
+        "tests/sim/MassChain.mo",
+        "tests/sim/ChainStart.mo",
+    ] {
+        let dense = initialised(file, LinearPath::Dense).unwrap_or_else(|e| panic!("{e}"));
+        let sparse = initialised(file, LinearPath::Sparse).unwrap_or_else(|e| panic!("{e}"));
+        let pairs = dense
+            .y
+            .iter()
+            .zip(&sparse.y)
+            .chain(dense.yp.iter().zip(&sparse.yp));
+        for (k, (a, b)) in pairs.enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-12 * (1.0 + a.abs()),
+                "{file}, entry {k} of (y, y'): dense {a}, sparse {b}"
+            );
+        }
+    }
+}
+
+#[test]
+fn chain_initialises_its_forces_and_accelerations_on_the_sparse_path() {
+    // 20 masses hung on springs from a wall, every spring stretched by 1 mm at rest:
+    // spring force c 1e-3 = 10 N in each, masses at i mm, and only the free end
+    // accelerates (a_20 = -10 / 1). 299 rows in the initial system, so the default path
+    // is sparse. Exact arithmetic up to rounding: 1e-9 relative.
+    let r = run("tests/sim/ChainStart.mo", &[], None, None);
+    for i in 1..=20 {
+        let f = r.col(&format!("spring[{i}].f"))[0];
+        assert!((f - 10.0).abs() < 1e-8, "spring[{i}].f = {f}");
+        let s = r.col(&format!("mass[{i}].s"))[0];
+        assert!((s - i as f64 * 1e-3).abs() < 1e-12, "mass[{i}].s = {s}");
+        let a = r.col(&format!("mass[{i}].a"))[0];
+        let expected = if i == 20 { -10.0 } else { 0.0 };
+        assert!((a - expected).abs() < 1e-8, "mass[{i}].a = {a}");
+    }
+}
+
+#[test]
+fn singular_initial_jacobian_is_reported_on_both_paths() {
+    // x_i^2 = 1 from x_i = 0: the Jacobian is zero there. Both factorisations must give
+    // the same diagnostic (the sparse one must not panic or return garbage).
+    for path in [LinearPath::Dense, LinearPath::Sparse, LinearPath::Auto] {
+        let e = initialised("tests/sim/SingularStart.mo", path)
+            .err()
+            .unwrap_or_else(|| panic!("{path:?}: a singular start initialised"));
+        assert!(
+            e.contains("the Jacobian of the initial system is singular at the current point"),
+            "{path:?}: {e}"
+        );
+    }
 }

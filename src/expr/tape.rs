@@ -446,14 +446,25 @@ impl ExprGraph {
         residuals: &[NodeId],
         wrt: &[Leaf],
     ) -> Result<Vec<JacobianEntry>, ExprError> {
+        // Each row visits only the columns of its own leaves: scanning all of `wrt` per
+        // row made the Jacobian of n equations cost n * 2n lookups.
+        let mut cols_of: FxHashMap<Leaf, Vec<usize>> = FxHashMap::default();
+        for (col, &w) in wrt.iter().enumerate() {
+            cols_of.entry(w).or_default().push(col);
+        }
         let mut entries = Vec::new();
+        let mut cols = Vec::new();
         for (row, &r) in residuals.iter().enumerate() {
-            let support = self.support(r);
-            for (col, &w) in wrt.iter().enumerate() {
-                if support.binary_search(&w).is_err() {
-                    continue;
+            cols.clear();
+            for leaf in self.support(r) {
+                if let Some(c) = cols_of.get(&leaf) {
+                    cols.extend_from_slice(c);
                 }
-                let node = self.diff(r, w)?;
+            }
+            cols.sort_unstable();
+            cols.dedup();
+            for &col in &cols {
+                let node = self.diff(r, wrt[col])?;
                 if !self.is_zero(node) {
                     entries.push(JacobianEntry { row, col, node });
                 }

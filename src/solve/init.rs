@@ -7,20 +7,17 @@
 //! backtracking line search solves the system, with relations re-evaluated until they
 //! agree with the solution (event iteration at the start).
 
-use faer::linalg::solvers::Solve;
-use faer::Mat;
-
 use crate::diagnostics::{Code, Diagnostic, Span};
-use crate::expr::{JacobianTape, Leaf, NodeId, Sym, Tape};
+use crate::expr::{JacobianTape, Leaf, NodeId, Tape};
 use crate::flatten::matching_in_order;
 
 use super::dae::Dae;
 use super::runtime::System;
+use super::sparse_newton::{LinearPath, NewtonMatrix};
 
 /// The initial-condition rows chosen for the Newton system.
 pub struct InitProblem {
-    /// Residual nodes of the chosen initial conditions (user's first).
-    rows: Vec<NodeId>,
+    /// Labels and spans of the chosen initial conditions (user's first).
     labels: Vec<String>,
     spans: Vec<Span>,
     /// Differential entries of y, whose derivatives are unknowns too.
@@ -29,6 +26,21 @@ pub struct InitProblem {
     jac: JacobianTape,
     /// The model uses `homotopy(...)`: continuation is possible.
     homotopy: bool,
+    /// Column in the initial system of each entry of the DAE's Jacobian; `None` for
+    /// ∂F/∂y' of algebraic entries, whose derivatives are not unknowns.
+    dae_cols: Vec<Option<usize>>,
+    /// The Newton matrix's pattern (DAE entries kept, then the initial conditions'),
+    /// analysed once: every iteration has the same entries.
+    pattern: Vec<(usize, usize)>,
+    matrix: NewtonMatrix,
+}
+
+impl InitProblem {
+    /// Solve the Newton systems dense or sparse (by default by size); tests compare them.
+    pub fn set_linear_path(&mut self, path: LinearPath) -> Result<(), String> {
+        self.matrix = NewtonMatrix::new(self.matrix.size(), &self.pattern, path)?;
+        Ok(())
+    }
 }
 
 /// Choose the initial conditions: every user condition must add information; missing
@@ -55,10 +67,19 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
         cols.dedup();
         cols
     };
+    // The DAE rows look at algebraic unknowns and derivatives before states, so they
+    // take the columns the integration's matching gives them and leave the states to the
+    // initial conditions: otherwise each condition on a state needs an augmenting path
+    // through the whole model (quadratic on long chains).
+    let is_state = |c: usize| c < n && dae.y[c].differential;
     let mut adj: Vec<Vec<usize>> = dae
         .residuals
         .iter()
-        .map(|r| support_cols(dae, *r))
+        .map(|r| {
+            let mut cols = support_cols(dae, *r);
+            cols.sort_by_key(|&c| (is_state(c), c));
+            cols
+        })
         .collect();
     let n_user = dae.initial.len();
     for (node, _, _) in &dae.initial {
@@ -120,7 +141,9 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
     wrt.extend(diff.iter().map(|&i| Leaf::Der(dae.y_sym(i))));
     let jac = JacobianTape::compile(&mut dae.graph, &rows, &wrt, &inputs)
         .map_err(|e| vec![Diagnostic::new(Code::Initialization, e.to_string())])?;
-    let _ = Sym(0);
+    let (dae_cols, pattern) = newton_pattern(&sys.compiled.jacobian.entries, &diff, n, &jac);
+    let matrix = NewtonMatrix::new(n_cols, &pattern, LinearPath::Auto)
+        .map_err(|e| vec![Diagnostic::new(Code::Initialization, e)])?;
     let homotopy = dae
         .graph
         .reachable(&dae.residuals)
@@ -128,13 +151,47 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
         .any(|n| matches!(dae.graph.node(n), crate::expr::Node::Homotopy(..)));
     Ok(InitProblem {
         homotopy,
-        rows,
         labels,
         spans,
         diff,
         tape,
         jac,
+        dae_cols,
+        pattern,
+        matrix,
     })
+}
+
+/// The columns of the DAE's Jacobian entries in the initial system (`y`, then `y'` of the
+/// differential entries) and the Newton matrix's pattern: the DAE rows' entries that have
+/// a column, then the initial conditions' rows below them.
+fn newton_pattern(
+    entries: &[(usize, usize)],
+    diff: &[usize],
+    n: usize,
+    jac: &JacobianTape,
+) -> (Vec<Option<usize>>, Vec<(usize, usize)>) {
+    let mut diff_pos = vec![None; n];
+    for (k, &i) in diff.iter().enumerate() {
+        diff_pos[i] = Some(n + k);
+    }
+    let dae_cols: Vec<Option<usize>> = entries
+        .iter()
+        .map(|&(_, c)| {
+            if c < n {
+                Some(c)
+            } else {
+                diff_pos.get(c - n).copied().flatten()
+            }
+        })
+        .collect();
+    let mut pattern: Vec<(usize, usize)> = entries
+        .iter()
+        .zip(&dae_cols)
+        .filter_map(|(&(r, _), c)| c.map(|c| (r, c)))
+        .collect();
+    pattern.extend(jac.entries.iter().map(|&(r, c)| (n + r, c)));
+    (dae_cols, pattern)
 }
 
 /// Solve the initial system at `t0` from `y`, `yp`: Newton's method, and if that fails
@@ -259,11 +316,13 @@ fn newton(
     // Residuals come in their equations' units (N.m beside rad): measure progress in
     // rows scaled by the Jacobian's row sizes at the start, so no equation swamps the
     // others in the line search.
-    let first = jacobian(problem, sys, t0, y, yp, n, m, &mut scratch)
+    let mut jm = problem.matrix.clone();
+    jacobian(problem, sys, t0, y, yp, &mut jm, &mut scratch)
         .map_err(|e| vec![Diagnostic::new(Code::Initialization, e)])?;
-    let row_scale: Vec<f64> = (0..m)
-        .map(|i| {
-            let s = (0..m).fold(0.0f64, |a, j| a.max(first[(i, j)].abs()));
+    let row_scale: Vec<f64> = jm
+        .row_max_abs()
+        .into_iter()
+        .map(|s| {
             if s > 0.0 && s.is_finite() {
                 1.0 / s
             } else {
@@ -279,7 +338,7 @@ fn newton(
     let scale = 1.0 + y.iter().fold(0.0f64, |a, x| a.max(x.abs()));
     let tol = 1e-12 * scale;
     let mut f = norm(&g);
-    let mut jm_first = Some(first);
+    let mut step = vec![0.0; m];
     // Converged when the residual is small and Newton's last step was too: a residual
     // inside `tol` can still hide a variable far off when its equations are stiff in it
     // (an orifice's pressure drop inside a flow balance), and IDA then fails to start.
@@ -288,32 +347,34 @@ fn newton(
         if f <= tol && step_small {
             return Ok(());
         }
-        let jm = match jm_first.take() {
-            Some(j) => j,
-            None => jacobian(problem, sys, t0, y, yp, n, m, &mut scratch)
-                .map_err(|e| vec![Diagnostic::new(Code::Initialization, e)])?,
-        };
-        let rhs = Mat::<f64>::from_fn(m, 1, |i, _| -g[i]);
-        let dx = jm.partial_piv_lu().solve(&rhs);
-        let step: Vec<f64> = (0..m).map(|i| dx[(i, 0)]).collect();
-        if step.iter().any(|x| !x.is_finite()) && f <= tol {
+        // The first iteration uses the Jacobian that gave the row scales.
+        if iter > 0 {
+            jacobian(problem, sys, t0, y, yp, &mut jm, &mut scratch)
+                .map_err(|e| vec![Diagnostic::new(Code::Initialization, e)])?;
+        }
+        for (s, gi) in step.iter_mut().zip(&g) {
+            *s = -gi;
+        }
+        let singular = jm.solve(&mut step).is_err();
+        if singular && f <= tol {
             return Ok(()); // consistent, at a point where the Jacobian is singular
         }
-        step_small = (0..n)
-            .map(|i| step[i].abs() / (1.0 + y[i].abs()))
-            .chain(
-                problem
-                    .diff
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &i)| step[n + k].abs() / (1.0 + yp[i].abs())),
-            )
-            .fold(0.0f64, f64::max)
-            <= 1e-10;
+        step_small = !singular
+            && (0..n)
+                .map(|i| step[i].abs() / (1.0 + y[i].abs()))
+                .chain(
+                    problem
+                        .diff
+                        .iter()
+                        .enumerate()
+                        .map(|(k, &i)| step[n + k].abs() / (1.0 + yp[i].abs())),
+                )
+                .fold(0.0f64, f64::max)
+                <= 1e-10;
         if f <= tol && step_small {
             return Ok(());
         }
-        if step.iter().any(|x| !x.is_finite()) {
+        if singular {
             return Err(vec![not_converged(
                 problem,
                 dae,
@@ -369,37 +430,22 @@ fn newton(
     )])
 }
 
+/// Fill `jm` with the Jacobian of the initial system at `(y, y')`.
 fn jacobian(
     problem: &InitProblem,
     sys: &mut System,
     t0: f64,
     y: &[f64],
     yp: &[f64],
-    n: usize,
-    m: usize,
+    jm: &mut NewtonMatrix,
     scratch: &mut Vec<f64>,
-) -> Result<Mat<f64>, String> {
-    let mut jm = Mat::<f64>::zeros(m, m);
-    let entries = sys.compiled.jacobian.entries.clone();
+) -> Result<(), String> {
     let vals = sys
         .eval_jacobian_entries(t0, y, yp)
         .map_err(|e| e.to_string())?
         .to_vec();
-    let diff_pos: std::collections::HashMap<usize, usize> = problem
-        .diff
-        .iter()
-        .enumerate()
-        .map(|(k, &i)| (i, n + k))
-        .collect();
-    for (&(r, c), v) in entries.iter().zip(&vals) {
-        let col = if c < n {
-            Some(c)
-        } else {
-            diff_pos.get(&(c - n)).copied()
-        };
-        if let Some(col) = col {
-            jm[(r, col)] += v;
-        }
+    if vals.len() != problem.dae_cols.len() {
+        return Err("the Jacobian of the equations changed its pattern".into());
     }
     let inputs = sys.inputs_for(y, yp).to_vec();
     let opts = sys.eval_options();
@@ -409,11 +455,12 @@ fn jacobian(
         .tape
         .eval_with(&inputs, t0, &opts, &mut iv, scratch)
         .map_err(|e| e.to_string())?;
-    for (&(r, c), v) in problem.jac.entries.iter().zip(&iv) {
-        jm[(n + r, c)] += v;
-    }
-    let _ = problem.rows.len();
-    Ok(jm)
+    let dae_vals = vals
+        .iter()
+        .zip(&problem.dae_cols)
+        .filter_map(|(v, c)| c.map(|_| *v));
+    jm.assemble(dae_vals.chain(iv.iter().copied()));
+    Ok(())
 }
 
 /// Text and source span of row `r` of the initial system: a DAE residual, then the

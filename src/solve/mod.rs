@@ -7,3 +7,4 @@ pub mod inline;
 pub mod runtime;
 pub mod sample;
 pub mod simulate;
+pub mod sparse_newton;

@@ -7,6 +7,8 @@
 //! definitions are re-evaluated, algebraic variables are made consistent again (IDA's
 //! `calc_ic`), and this repeats until nothing changes (event iteration).
 
+use std::cell::OnceCell;
+
 use crate::diagnostics::{Code, Diagnostic};
 use crate::expr::{NodeId, RelOp};
 use crate::flat::{self, FlatModel};
@@ -15,6 +17,7 @@ use super::dae::{Action, Dae};
 use super::ida::{AbsTol, IcMode, Ida, IdaError, IdaOptions, LinearSolver, Step, TaskMode};
 use super::init;
 use super::runtime::{Compiled, Frozen, PreSource, System};
+use super::sparse_newton::{LinearPath, NewtonMatrix};
 
 /// Settings of one run.
 #[derive(Debug, Clone)]
@@ -79,6 +82,8 @@ pub struct Simulation {
     when_nodes: Vec<(usize, usize)>,
     action_nodes: Vec<NodeId>,
     n_outputs: usize,
+    /// The output projection's matrix, analysed at the first output row.
+    projection: OnceCell<Option<Projection>>,
 }
 
 const WHEN: &str = "when";
@@ -185,6 +190,7 @@ impl Simulation {
             sys: Some(sys),
             when_nodes,
             action_nodes,
+            projection: OnceCell::new(),
         })
     }
 
@@ -268,6 +274,14 @@ impl Simulation {
                 "no state after initialisation",
             )]
         })
+    }
+
+    /// Solve the initialisation's Newton systems dense or sparse (by default by size):
+    /// tests check that the two agree.
+    pub fn set_init_linear_path(&mut self, path: LinearPath) -> Result<(), Diagnostic> {
+        self.init
+            .set_linear_path(path)
+            .map_err(|e| Diagnostic::new(Code::Initialization, e))
     }
 
     /// Give parameters new values and make the simulation ready to initialise again (a
@@ -382,7 +396,7 @@ impl Simulation {
                 }
             })
             .collect();
-        let (ya, _) = project(&self.dae, &mut sys, t0 + h, &ahead, &yp);
+        let (ya, _) = project(&self.dae, &mut sys, &self.projection, t0 + h, &ahead, &yp);
         for i in 0..n {
             if !self.dae.y[i].differential {
                 let d = (ya[i] - y[i]) / h;
@@ -488,7 +502,7 @@ impl Simulation {
         sink: &mut dyn Sink,
         stats: &mut RunStats,
     ) -> Result<(), Vec<Diagnostic>> {
-        let (y, yp) = &project(&self.dae, sys, t, y, yp);
+        let (y, yp) = &project(&self.dae, sys, &self.projection, t, y, yp);
         if let Some((k, value)) = sys.failed_definition(t, y, yp) {
             // An eliminated unknown that only the results use: the run stops as it
             // would have when its equation was a residual.
@@ -760,23 +774,59 @@ impl Simulation {
     }
 }
 
-/// Largest system for which output rows are projected onto the equations.
-const PROJECT_MAX: usize = 600;
+/// The Newton matrix of the output projection, analysed once per simulation: the unknown
+/// columns are y of algebraic entries and y' of differential ones (column i stands for
+/// entry i either way).
+struct Projection {
+    /// Whether each entry of the DAE's Jacobian belongs to the projection's matrix.
+    kept: Vec<bool>,
+    matrix: NewtonMatrix,
+}
+
+impl Projection {
+    fn new(dae: &Dae, sys: &System) -> Option<Projection> {
+        let n = dae.y.len();
+        let mut kept = Vec::with_capacity(sys.compiled.jacobian.entries.len());
+        let mut pattern = Vec::new();
+        for &(row, c) in &sys.compiled.jacobian.entries {
+            let (col, wrt_yp) = if c < n { (c, false) } else { (c - n, true) };
+            let keep = dae.y.get(col).map(|e| e.differential) == Some(wrt_yp);
+            kept.push(keep);
+            if keep {
+                pattern.push((row, col));
+            }
+        }
+        let matrix = NewtonMatrix::new(n, &pattern, LinearPath::Auto).ok()?;
+        Some(Projection { kept, matrix })
+    }
+}
 
 /// IDA interpolates every component between its steps, so at an output instant the
 /// algebraic variables (and derivatives) satisfy the equations only to about the local
 /// error. Project them back: keep the interpolated states, and solve `F = 0` for the
 /// algebraic entries and the derivatives by Newton (one or two iterations from the
-/// interpolant). Returns the inputs unchanged if that does not converge.
-fn project(dae: &Dae, sys: &mut System, t: f64, y: &[f64], yp: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    use faer::linalg::solvers::Solve;
+/// interpolant), sparse for large models. Returns the inputs unchanged if that does not
+/// converge.
+fn project(
+    dae: &Dae,
+    sys: &mut System,
+    cache: &OnceCell<Option<Projection>>,
+    t: f64,
+    y: &[f64],
+    yp: &[f64],
+) -> (Vec<f64>, Vec<f64>) {
     let n = y.len();
     let (mut y2, mut yp2) = (y.to_vec(), yp.to_vec());
-    if n == 0 || n > PROJECT_MAX {
+    if n == 0 {
         return (y2, yp2);
     }
-    // Unknown columns: y of algebraic entries, y' of differential ones.
-    let col_is_yp: Vec<bool> = dae.y.iter().map(|e| e.differential).collect();
+    let Some(projection) = cache.get_or_init(|| Projection::new(dae, sys)) else {
+        return (y2, yp2);
+    };
+    if projection.kept.len() != sys.compiled.jacobian.entries.len() {
+        return (y2, yp2);
+    }
+    let mut jm = projection.matrix.clone();
     let scale = 1.0 + y.iter().fold(0.0f64, |a, x| a.max(x.abs()));
     let mut r = vec![0.0; n];
     for _ in 0..4 {
@@ -786,27 +836,22 @@ fn project(dae: &Dae, sys: &mut System, t: f64, y: &[f64], yp: &[f64]) -> (Vec<f
         if r.iter().fold(0.0f64, |a, x| a.max(x.abs())) <= 1e-14 * scale {
             break;
         }
-        let entries = sys.compiled.jacobian.entries.clone();
-        let Ok(vals) = sys.eval_jacobian_entries(t, &y2, &yp2).map(|v| v.to_vec()) else {
+        let Ok(vals) = sys.eval_jacobian_entries(t, &y2, &yp2) else {
             return (y.to_vec(), yp.to_vec());
         };
-        let mut jm = faer::Mat::<f64>::zeros(n, n);
-        for (&(row, c), v) in entries.iter().zip(&vals) {
-            let (col, wrt_yp) = if c < n { (c, false) } else { (c - n, true) };
-            if wrt_yp == col_is_yp[col] {
-                jm[(row, col)] += v;
-            }
+        let kept = vals.iter().zip(&projection.kept).filter(|(_, k)| **k);
+        jm.assemble(kept.map(|(v, _)| *v));
+        for ri in r.iter_mut() {
+            *ri = -*ri;
         }
-        let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
-        let dx = jm.partial_piv_lu().solve(&rhs);
-        if (0..n).any(|i| !dx[(i, 0)].is_finite()) {
+        if jm.solve(&mut r).is_err() {
             return (y.to_vec(), yp.to_vec());
         }
-        for i in 0..n {
-            if col_is_yp[i] {
-                yp2[i] += dx[(i, 0)];
+        for (i, dx) in r.iter().enumerate() {
+            if dae.y[i].differential {
+                yp2[i] += dx;
             } else {
-                y2[i] += dx[(i, 0)];
+                y2[i] += dx;
             }
         }
     }
