@@ -75,26 +75,34 @@ fn point(l: &hand::Layout10) -> (Vec<f64>, Vec<f64>) {
     (y, yp)
 }
 
-/// The tape's iteration matrix `dF/dy + cj dF/dy'`, dense row-major in equation order
-/// `perm` (tape residual row of each hand-written row), as `System::jacobian` forms it.
+/// The tape's iteration matrix `dF/dy + cj dF/dy'`, dense row-major with the rows in the
+/// hand-written order, as `System::jacobian` forms it: each entry added into its
+/// precomputed slot (from [`slots`]).
 fn tape_iteration_matrix(
     sys: &mut System,
     y: &[f64],
     yp: &[f64],
     cj: f64,
-    row_of: &[usize; 10],
-    entries: &[(usize, usize)],
+    slots: &[(usize, bool)],
     j: &mut [f64],
 ) {
-    let n = 10;
     j[..100].fill(0.0);
     let Ok(vals) = sys.eval_jacobian_entries(0.0, y, yp) else {
         panic!("Jacobian tape failed")
     };
-    for (v, &(r, c)) in vals.iter().zip(entries) {
-        let slot = row_of[r] * n + c % n;
-        j[slot] += if c >= n { cj * v } else { *v };
+    for (v, &(slot, is_yp)) in vals.iter().zip(slots) {
+        j[slot] += if is_yp { cj * v } else { *v };
     }
+}
+
+/// Dense slot and ∂/∂y' flag of each Jacobian entry, rows in hand-written order `row_of`
+/// (what `Compiled::jac_slots` holds for the runtime).
+fn slots(row_of: &[usize; 10], entries: &[(usize, usize)]) -> Vec<(usize, bool)> {
+    let n = 10;
+    entries
+        .iter()
+        .map(|&(r, c)| (row_of[r] * n + c % n, c >= n))
+        .collect()
 }
 
 fn bench(c: &mut Criterion) {
@@ -130,8 +138,8 @@ fn bench(c: &mut Criterion) {
     }
     let cj = 1234.5;
     let (mut jt, mut jh) = (vec![0.0; 100], vec![0.0; 100]);
-    let entries = sys.compiled.jacobian.entries.clone();
-    tape_iteration_matrix(&mut sys, &y, &yp, cj, &row_of, &entries, &mut jt);
+    let slots = slots(&row_of, &sys.compiled.jacobian.entries);
+    tape_iteration_matrix(&mut sys, &y, &yp, cj, &slots, &mut jt);
     hand::dae10_iteration_matrix(&p, &l, &y, cj, &mut jh);
     for (i, (a, b)) in jt.iter().zip(&jh).enumerate() {
         // Rows may differ in sign (lhs - rhs written the other way round).
@@ -171,8 +179,7 @@ fn bench(c: &mut Criterion) {
                 black_box(&y),
                 black_box(&yp),
                 black_box(cj),
-                &row_of,
-                &entries,
+                &slots,
                 &mut jt,
             );
             black_box(&jt);

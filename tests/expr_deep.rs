@@ -48,6 +48,7 @@ fn long_chain_builds_differentiates_compiles_and_evaluates() {
     assert_eq!(g.number(dt), Some(0.0), "x is a parameter here: d/dt = 0");
     let inputs = [Leaf::Sym(Sym(0))];
     let tape = Tape::compile(&g, &[e, d], &inputs).unwrap();
+    tape.compile_native(); // deep native code too (no recursion in the JIT either)
     let jac = JacobianTape::compile(&mut g, &[e], &inputs, &inputs).unwrap();
     let mut out = [0.0; 2];
     let mut scratch = Vec::new();

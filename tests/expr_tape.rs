@@ -169,10 +169,16 @@ fn tape_equals_dag_evaluation_on_random_expressions() {
         // Sym 3 is a parameter: relations on it alone are not crossings.
         crossings += g.find_crossings(&outputs, &mut |s| s.0 != 3).len();
         let all = Tape::compile(&g, &outputs, &INPUTS).unwrap();
+        // Single outputs without user-function calls run as native code (compiled now,
+        // not after many evaluations), so the comparison covers it too.
         let singles: Vec<Tape> = outputs
             .iter()
             .take(40)
-            .map(|&o| Tape::compile(&g, &[o], &INPUTS).unwrap())
+            .map(|&o| {
+                let t = Tape::compile(&g, &[o], &INPUTS).unwrap();
+                t.compile_native();
+                t
+            })
             .collect();
         let mut scratch = Vec::new();
         for point in 0..12 {

@@ -3,9 +3,10 @@
 //! and array operations are translated as in a real model), then build the expression
 //! graph, differentiate it (partials by every leaf, total time derivative), find its zero
 //! crossings, compile residual, Jacobian and crossing tapes and evaluate them at a few
-//! points. Oracle: no panic, and the tape agrees with the graph evaluator bit for bit
-//! (NaN as NaN), as `docs/ARCHITECTURE.md` promises. Last, the whole model goes through
-//! DAE assembly and initialisation as `oleo simulate` would.
+//! points. Oracle: no panic, the tape agrees with the graph evaluator bit for bit (NaN as
+//! NaN), as `docs/ARCHITECTURE.md` promises, and its native code with its interpreter.
+//! Last, the whole model goes through DAE assembly and initialisation as `oleo simulate`
+//! would.
 #![no_main]
 
 use std::path::PathBuf;
@@ -139,6 +140,20 @@ fuzz_target!(|data: &[u8]| {
                     "tape and graph disagree on output {k}: {a} vs {b} for {text:?}"
                 );
             }
+        }
+        // Native code (when the tape has it) against the interpreter, errors included.
+        let mut out_int = vec![0.0; outputs.len()];
+        let r_int = tape.eval_interpreted(&in_v, t, &opts, &mut out_int, &mut scratch);
+        assert_eq!(
+            r_tape.is_ok(),
+            r_int.is_ok(),
+            "native {r_tape:?} vs interpreter {r_int:?} for {text:?}"
+        );
+        for (k, (a, b)) in out_tape.iter().zip(&out_int).enumerate() {
+            assert!(
+                a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                "native and interpreted tape disagree on output {k}: {a} vs {b} for {text:?}"
+            );
         }
         if let Ok(j) = &jac {
             let mut vals = vec![0.0; j.entries.len()];

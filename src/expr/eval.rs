@@ -149,6 +149,15 @@ pub(crate) type CallFailure = Option<(usize, String)>;
 
 /// Turn the outputs and a recorded call failure into the evaluation's result.
 pub(crate) fn check_outputs(out: &[f64], failure: &CallFailure) -> Result<(), EvalError> {
+    // Fast path without branches, so it vectorises: only inf and NaN have every exponent
+    // bit set. (It matters next to native tapes, where it is a good part of the cost.)
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    if !out
+        .iter()
+        .fold(false, |bad, v| bad | (v.to_bits() & EXPONENT == EXPONENT))
+    {
+        return Ok(());
+    }
     for (output, &value) in out.iter().enumerate() {
         if !value.is_finite() {
             return Err(match failure {

@@ -17,8 +17,8 @@
 //!   solver's root finder;
 //! - evaluation: a DAG walk for one-off values ([`ExprGraph::eval`], `eval.rs`) and a flat
 //!   register tape for the solver's hot loop ([`Tape`], [`JacobianTape`],
-//!   [`CrossingTape`]; `tape.rs`). Both use the operator semantics of `ops.rs`, so they
-//!   agree bit for bit.
+//!   [`CrossingTape`]; `tape.rs`), which runs as native code where Cranelift can compile
+//!   it (`jit.rs`). All use the operator semantics of `ops.rs`, so they agree bit for bit.
 //!
 //! # Invariants
 //!
@@ -60,6 +60,7 @@ mod diff;
 mod eval;
 mod graph;
 mod hash;
+mod jit;
 mod ops;
 mod rewrite;
 mod simplify;

@@ -11,18 +11,23 @@
 //!
 //! All instructions compute as IEEE does (no domain checks in the loop); the outputs are
 //! checked for non-finite values once at the end, as described in the module docs.
+//!
+//! A tape evaluated many times is compiled to native code (`jit.rs`), which
+//! [`Tape::eval_with`] then runs instead of the interpreter, with the same results and the
+//! same output checks.
 
 use super::eval::{check_outputs, CallFailure, EvalError, EvalOptions};
 use super::graph::{ExprGraph, Node};
 use super::hash::{FxHashMap, FxHashSet};
+use super::jit::{Lazy, Run};
 use super::ops::{self, truth, BinaryOp, RelOp, UnaryOp};
 use super::{ExprError, Flag, Leaf, NodeId};
 
 /// Marks a relation without a crossing index (always live).
-const LIVE: u32 = u32::MAX;
+pub(super) const LIVE: u32 = u32::MAX;
 
 #[derive(Debug, Clone, Copy)]
-enum Instr {
+pub(super) enum Instr {
     Unary {
         op: UnaryOp,
         dst: u32,
@@ -81,16 +86,18 @@ struct TapeCall {
 /// A compiled evaluation of several outputs over given inputs.
 #[derive(Debug, Clone)]
 pub struct Tape {
-    instrs: Vec<Instr>,
+    pub(super) instrs: Vec<Instr>,
     calls: Vec<TapeCall>,
     arg_regs: Vec<u32>,
-    inputs: Vec<Leaf>,
-    consts: Vec<f64>,
-    n_regs: usize,
+    pub(super) inputs: Vec<Leaf>,
+    pub(super) consts: Vec<f64>,
+    pub(super) n_regs: usize,
     max_args: usize,
-    outputs: Vec<u32>,
+    pub(super) outputs: Vec<u32>,
     /// One more than the largest crossing index read (the needed `held` length).
-    n_held: usize,
+    pub(super) n_held: usize,
+    /// The same computation as native code, once compiled (shared by clones).
+    pub(super) native: Lazy,
 }
 
 impl Tape {
@@ -160,6 +167,7 @@ impl Tape {
             max_args: 0,
             outputs: Vec::new(),
             n_held: 0,
+            native: Lazy::default(),
         };
         let temps: FxHashSet<NodeId> = computed.iter().copied().collect();
         let mut next = time_reg + 1 + tape.consts.len() as u32;
@@ -276,7 +284,8 @@ impl Tape {
         self.eval_with(inputs, time, &opts, out, scratch)
     }
 
-    /// Evaluate with full options (`held: None` evaluates every relation live).
+    /// Evaluate with full options (`held: None` evaluates every relation live), by the
+    /// native code if there is any.
     pub fn eval_with(
         &self,
         inputs: &[f64],
@@ -284,6 +293,43 @@ impl Tape {
         opts: &EvalOptions<'_>,
         out: &mut [f64],
         scratch: &mut Vec<f64>,
+    ) -> Result<(), EvalError> {
+        self.check_shapes(inputs, opts, out)?;
+        if let Some(native) = self.native.get(self) {
+            match native.run(inputs, time, opts, out) {
+                Run::Finite => return Ok(()),
+                Run::NonFinite => return check_outputs(out, &None),
+                Run::Mismatch => {}
+            }
+        }
+        self.interpret(inputs, time, opts, out, scratch)
+    }
+
+    /// [`Tape::eval_with`] by the interpreter, even when there is native code (to compare
+    /// the two).
+    pub fn eval_interpreted(
+        &self,
+        inputs: &[f64],
+        time: f64,
+        opts: &EvalOptions<'_>,
+        out: &mut [f64],
+        scratch: &mut Vec<f64>,
+    ) -> Result<(), EvalError> {
+        self.check_shapes(inputs, opts, out)?;
+        self.interpret(inputs, time, opts, out, scratch)
+    }
+
+    /// Compile to native code now rather than after many evaluations; whether
+    /// [`Tape::eval_with`] then runs native code (`false`: not supported, or switched off).
+    pub fn compile_native(&self) -> bool {
+        self.native.force(self).is_some()
+    }
+
+    fn check_shapes(
+        &self,
+        inputs: &[f64],
+        opts: &EvalOptions<'_>,
+        out: &[f64],
     ) -> Result<(), EvalError> {
         shape("tape inputs", self.inputs.len(), inputs.len())?;
         shape("tape outputs", self.outputs.len(), out.len())?;
@@ -296,6 +342,18 @@ impl Tape {
                 });
             }
         }
+        Ok(())
+    }
+
+    /// The interpreter, after [`Tape::check_shapes`].
+    fn interpret(
+        &self,
+        inputs: &[f64],
+        time: f64,
+        opts: &EvalOptions<'_>,
+        out: &mut [f64],
+        scratch: &mut Vec<f64>,
+    ) -> Result<(), EvalError> {
         let need = self.n_regs + self.max_args;
         if scratch.len() < need {
             scratch.resize(need, 0.0);
