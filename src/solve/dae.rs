@@ -74,6 +74,17 @@ pub enum Action {
     },
 }
 
+impl Action {
+    /// The expression the action evaluates (none for `terminate`).
+    pub fn node(&self) -> Option<NodeId> {
+        match self {
+            Action::Assign { value, .. } | Action::Reinit { value, .. } => Some(*value),
+            Action::Assert { condition, .. } => Some(*condition),
+            Action::Terminate { .. } => None,
+        }
+    }
+}
+
 /// An `assert` outside `when`: checked after every step.
 #[derive(Debug, Clone)]
 pub struct Check {

@@ -265,15 +265,7 @@ fn all_roots(dae: &Dae) -> Vec<NodeId> {
     for clause in &dae.whens {
         for (cond, actions) in &clause.branches {
             roots.push(*cond);
-            for a in actions {
-                match a {
-                    Action::Assign { value, .. } | Action::Reinit { value, .. } => {
-                        roots.push(*value)
-                    }
-                    Action::Assert { condition, .. } => roots.push(*condition),
-                    Action::Terminate { .. } => {}
-                }
-            }
+            roots.extend(actions.iter().filter_map(Action::node));
         }
     }
     roots.extend(dae.checks.iter().map(|c| c.condition));

@@ -121,15 +121,7 @@ impl Simulation {
             for (b, (c, acts)) in clause.branches.iter().enumerate() {
                 when_nodes.push((w, b));
                 conds.push(*c);
-                for a in acts {
-                    match a {
-                        Action::Assign { value, .. } | Action::Reinit { value, .. } => {
-                            action_nodes.push(*value)
-                        }
-                        Action::Assert { condition, .. } => action_nodes.push(*condition),
-                        Action::Terminate { .. } => {}
-                    }
-                }
+                action_nodes.extend(acts.iter().filter_map(Action::node));
             }
         }
         let checks: Vec<NodeId> = dae.checks.iter().map(|c| c.condition).collect();
