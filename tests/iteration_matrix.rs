@@ -1,9 +1,9 @@
-//! The iteration matrix IDA receives, `∂F/∂y + cj ∂F/∂y'`, comes from its own tape (per
-//! pattern slot, with `cj` an input). Checked here against an independent reference, the
-//! central difference of the residual tape along `(e_j, cj e_j)`:
-//! `d/dh F(y + h e_j, y' + cj h e_j) = ∂F/∂y_j + cj ∂F/∂y'_j`, and against the Jacobian
-//! entries tape summed by hand, for models with every kind of equation (mechanics, index
-//! reduction, hydraulics with regularised square roots, tyres, events).
+//! The iteration matrix IDA receives, `∂F/∂y + cj ∂F/∂y'` (the Jacobian tape's entries
+//! summed into the pattern's slots by `System::eval_iteration_into`). Checked against an
+//! independent reference, the central difference of the residual tape along
+//! `(e_j, cj e_j)`: `d/dh F(y + h e_j, y' + cj h e_j) = ∂F/∂y_j + cj ∂F/∂y'_j`, and the
+//! slot assembly against the entries summed here, for models with every kind of equation
+//! (mechanics, index reduction, hydraulics with regularised square roots, tyres, events).
 
 mod components_common;
 
@@ -40,13 +40,13 @@ fn point(n: usize, seed: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Dense row-major `n × n` iteration matrix from the iteration tape.
-fn from_iteration_tape(sys: &mut System, y: &[f64], yp: &[f64], cj: f64) -> Vec<f64> {
+/// Dense row-major `n × n` iteration matrix as the runtime assembles it for IDA.
+fn from_runtime(sys: &mut System, y: &[f64], yp: &[f64], cj: f64) -> Vec<f64> {
     let n = sys.compiled.n;
     let pattern = sys.compiled.pattern.clone();
     let mut values = vec![0.0; pattern.len()];
     sys.eval_iteration_into(0.1, cj, y, yp, &mut values)
-        .unwrap_or_else(|e| panic!("iteration tape: {e}"));
+        .unwrap_or_else(|e| panic!("iteration matrix: {e}"));
     let mut j = vec![0.0; n * n];
     for (&(r, c), v) in pattern.iter().zip(values) {
         j[r * n + c] += v;
@@ -112,7 +112,7 @@ fn iteration_tape_matches_differences_and_entries() {
         for (k, cj) in [0.0, 1.0, 2.5e3].into_iter().enumerate() {
             let y = point(n, 0.7 + k as f64);
             let yp = point(n, 1.3 + k as f64);
-            let tape = from_iteration_tape(&mut sys, &y, &yp, cj);
+            let runtime = from_runtime(&mut sys, &y, &yp, cj);
             let entries = from_entries(&mut sys, &y, &yp, cj);
             // The hydraulic residuals add terms of 1e7 (pressures in Pa) to terms of 1: a
             // small step loses digits to rounding, a large one to curvature. Each entry is
@@ -123,17 +123,17 @@ fn iteration_tape_matches_differences_and_entries() {
                 .collect();
             let mut worst_fd = 0.0f64;
             for i in 0..n * n {
-                let scale = tape[i].abs().max(1.0);
-                let exact = (tape[i] - entries[i]).abs() / scale;
+                let scale = runtime[i].abs().max(1.0);
+                let exact = (runtime[i] - entries[i]).abs() / scale;
                 if exact > 1e-12 {
                     failures.push(format!(
-                        "{file}, cj = {cj}: entry ({}, {}) is {} on the iteration tape, {} from the entries",
-                        i / n, i % n, tape[i], entries[i]
+                        "{file}, cj = {cj}: entry ({}, {}) is {} from the runtime, {} from the entries",
+                        i / n, i % n, runtime[i], entries[i]
                     ));
                 }
                 let d = fds
                     .iter()
-                    .map(|fd| (tape[i] - fd[i]).abs() / scale)
+                    .map(|fd| (runtime[i] - fd[i]).abs() / scale)
                     .fold(f64::INFINITY, f64::min);
                 worst_fd = worst_fd.max(d);
             }
@@ -143,7 +143,7 @@ fn iteration_tape_matches_differences_and_entries() {
             // missing term is off by far more than 1e-4.
             if worst_fd.is_nan() || worst_fd > 1e-4 {
                 failures.push(format!(
-                    "{file}, cj = {cj}: iteration tape differs from central differences by {worst_fd:.2e}"
+                    "{file}, cj = {cj}: iteration matrix differs from central differences by {worst_fd:.2e}"
                 ));
             }
         }

@@ -538,8 +538,6 @@ pub struct JacobianTape {
     pub tape: Tape,
     /// `(row, col)` of each output of `tape`.
     pub entries: Vec<(usize, usize)>,
-    /// The graph node of each entry (to build other tapes from the derivatives).
-    pub nodes: Vec<NodeId>,
     pub rows: usize,
     pub cols: usize,
 }
@@ -558,7 +556,6 @@ impl JacobianTape {
         Ok(JacobianTape {
             tape: Tape::compile(graph, &nodes, inputs)?,
             entries: jac.iter().map(|e| (e.row, e.col)).collect(),
-            nodes,
             rows: residuals.len(),
             cols: wrt.len(),
         })

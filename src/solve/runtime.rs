@@ -31,11 +31,8 @@ pub struct Compiled {
     /// ∂F/∂y (columns < n) and ∂F/∂y' (columns ≥ n), as sparse entries.
     pub jacobian: JacobianTape,
     pub pattern: Vec<(usize, usize)>,
-    /// The iteration matrix `∂F/∂y + cj ∂F/∂y'` IDA asks for, one output per `pattern`
-    /// slot, over `inputs` followed by [`CJ`]: the sums and the `cj` products are on the
-    /// tape, so a constant `∂F/∂y'` (mostly ±1) costs one multiply and nothing is
-    /// scattered afterwards.
-    iteration: Tape,
+    /// Per Jacobian entry: its slot in `pattern` and whether it is a ∂/∂y' entry.
+    jac_slots: Vec<(usize, bool)>,
     pub crossings: CrossingTape,
     /// Any extra tapes compiled over the same inputs, by name.
     pub extra: HashMap<&'static str, Tape>,
@@ -48,10 +45,6 @@ pub struct Compiled {
 
 /// The extra tape of the eliminated unknowns' values, in solving order.
 pub const DEFINITIONS: &str = "definitions";
-
-/// The leaf the iteration-matrix tape reads IDA's `cj` from: a symbol no model variable
-/// has (the DAE numbers its symbols from 0 up).
-const CJ: Leaf = Leaf::Sym(Sym(u32::MAX));
 
 /// Values fixed between events, and work buffers.
 #[derive(Debug, Clone)]
@@ -155,7 +148,17 @@ impl Compiled {
         let residual = Tape::compile(&dae.graph, &dae.residuals, &inputs)?;
         let wrt: Vec<Leaf> = inputs[..2 * n].to_vec();
         let jacobian = JacobianTape::compile(&mut dae.graph, &dae.residuals, &wrt, &inputs)?;
-        let (pattern, iteration) = iteration_tape(dae, &jacobian, &inputs)?;
+        let mut slot_of: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut pattern = Vec::new();
+        let mut jac_slots = Vec::new();
+        for &(r, c) in &jacobian.entries {
+            let col = c % n.max(1);
+            let slot = *slot_of.entry((r, col)).or_insert_with(|| {
+                pattern.push((r, col));
+                pattern.len() - 1
+            });
+            jac_slots.push((slot, c >= n));
+        }
         let crossings = CrossingTape::compile(&dae.graph, &inputs)?;
         let mut tapes = HashMap::new();
         for (name, nodes) in extra {
@@ -177,7 +180,7 @@ impl Compiled {
             residual,
             jacobian,
             pattern,
-            iteration,
+            jac_slots,
             crossings,
             extra: tapes,
         })
@@ -192,53 +195,9 @@ impl Compiled {
     }
 }
 
-/// The sparsity pattern of the iteration matrix (each `(row, column of y)` once, in the
-/// order the Jacobian entries first reach it) and the tape of its values: per slot,
-/// `Σ ∂F/∂y + cj Σ ∂F/∂y'` built from the Jacobian tape's entry nodes.
-fn iteration_tape(
-    dae: &mut Dae,
-    jacobian: &JacobianTape,
-    inputs: &[Leaf],
-) -> Result<(Vec<(usize, usize)>, Tape), crate::expr::ExprError> {
-    let n = dae.y.len().max(1);
-    let mut slot_of: HashMap<(usize, usize), usize> = HashMap::new();
-    let mut pattern = Vec::new();
-    // Per slot: its ∂/∂y and ∂/∂y' entry nodes.
-    let mut terms: Vec<(Vec<NodeId>, Vec<NodeId>)> = Vec::new();
-    for (k, &(r, c)) in jacobian.entries.iter().enumerate() {
-        let col = c % n;
-        let slot = *slot_of.entry((r, col)).or_insert_with(|| {
-            pattern.push((r, col));
-            terms.push((Vec::new(), Vec::new()));
-            pattern.len() - 1
-        });
-        let node = jacobian.nodes[k];
-        if c >= n {
-            terms[slot].1.push(node);
-        } else {
-            terms[slot].0.push(node);
-        }
-    }
-    let graph = &mut dae.graph;
-    let cj = graph.leaf(CJ);
-    let nodes: Vec<NodeId> = terms
-        .iter()
-        .map(|(dy, dyp)| {
-            let a = graph.sum(dy);
-            let b = graph.sum(dyp);
-            let b = graph.mul(cj, b);
-            graph.add(a, b)
-        })
-        .collect();
-    let mut with_cj = inputs.to_vec();
-    with_cj.push(CJ);
-    Ok((pattern, Tape::compile(graph, &nodes, &with_cj)?))
-}
-
 impl System {
     pub fn new(compiled: Compiled, frozen: Frozen) -> System {
-        // One slot more than the tapes read, for the iteration matrix's `cj`.
-        let len = compiled.inputs.len() + 1;
+        let len = compiled.inputs.len();
         let nj = compiled.jacobian.entries.len();
         System {
             functions: None,
@@ -271,7 +230,7 @@ impl System {
     /// The current input buffer (after `load`).
     pub fn inputs_for(&mut self, y: &[f64], yp: &[f64]) -> &[f64] {
         self.load(y, yp);
-        &self.buf[..self.compiled.inputs.len()]
+        &self.buf
     }
 
     /// Evaluate a named extra tape at (t, y, y').
@@ -286,13 +245,7 @@ impl System {
         self.load(y, yp);
         let opts = options(&self.frozen, self.functions.as_deref(), true);
         match self.compiled.extra.get(name) {
-            Some(t_) => t_.eval_with(
-                &self.buf[..self.compiled.inputs.len()],
-                t,
-                &opts,
-                out,
-                &mut self.scratch,
-            ),
+            Some(t_) => t_.eval_with(&self.buf, t, &opts, out, &mut self.scratch),
             None => Ok(()),
         }
     }
@@ -321,13 +274,9 @@ impl System {
         self.load(y, yp);
         let mut g = vec![0.0; self.compiled.crossings.len()];
         let opts = options(&self.frozen, self.functions.as_deref(), true);
-        self.compiled.crossings.eval_functions(
-            &self.buf[..self.compiled.inputs.len()],
-            t,
-            &opts,
-            &mut g,
-            &mut self.scratch,
-        )?;
+        self.compiled
+            .crossings
+            .eval_functions(&self.buf, t, &opts, &mut g, &mut self.scratch)?;
         Ok(g)
     }
 
@@ -341,13 +290,9 @@ impl System {
         self.load(y, yp);
         let mut out = vec![false; self.compiled.crossings.len()];
         let opts = options(&self.frozen, self.functions.as_deref(), false);
-        self.compiled.crossings.relations_live(
-            &self.buf[..self.compiled.inputs.len()],
-            t,
-            &opts,
-            &mut out,
-            &mut self.scratch,
-        )?;
+        self.compiled
+            .crossings
+            .relations_live(&self.buf, t, &opts, &mut out, &mut self.scratch)?;
         Ok(out)
     }
 
@@ -361,13 +306,9 @@ impl System {
     ) -> Result<(), EvalError> {
         self.load(y, yp);
         let opts = options(&self.frozen, self.functions.as_deref(), true);
-        self.compiled.residual.eval_with(
-            &self.buf[..self.compiled.inputs.len()],
-            t,
-            &opts,
-            r,
-            &mut self.scratch,
-        )
+        self.compiled
+            .residual
+            .eval_with(&self.buf, t, &opts, r, &mut self.scratch)
     }
 
     /// Jacobian entries ∂F/∂y, ∂F/∂y' in `compiled.jacobian.entries` order.
@@ -380,7 +321,7 @@ impl System {
         self.load(y, yp);
         let opts = options(&self.frozen, self.functions.as_deref(), true);
         self.compiled.jacobian.tape.eval_with(
-            &self.buf[..self.compiled.inputs.len()],
+            &self.buf,
             t,
             &opts,
             &mut self.jac_values,
@@ -389,8 +330,8 @@ impl System {
         Ok(&self.jac_values)
     }
 
-    /// The iteration matrix `∂F/∂y + cj ∂F/∂y'` at (t, y, y'), one value per
-    /// `compiled.pattern` slot, into `out`.
+    /// The iteration matrix `∂F/∂y + cj ∂F/∂y'` IDA asks for at (t, y, y'), one value per
+    /// `compiled.pattern` slot, into `out` (what the Jacobian callback hands to IDA).
     pub fn eval_iteration_into(
         &mut self,
         t: f64,
@@ -399,13 +340,12 @@ impl System {
         yp: &[f64],
         out: &mut [f64],
     ) -> Result<(), EvalError> {
-        self.load(y, yp);
-        let m = self.compiled.inputs.len();
-        self.buf[m] = cj;
-        let opts = options(&self.frozen, self.functions.as_deref(), true);
-        self.compiled
-            .iteration
-            .eval_with(&self.buf, t, &opts, out, &mut self.scratch)
+        self.eval_jacobian_entries(t, y, yp)?;
+        out.fill(0.0);
+        for (v, &(slot, is_yp)) in self.jac_values.iter().zip(&self.compiled.jac_slots) {
+            out[slot] += if is_yp { cj * v } else { *v };
+        }
+        Ok(())
     }
 }
 
@@ -499,13 +439,7 @@ impl DaeSystem for System {
         let opts = options(&self.frozen, self.functions.as_deref(), true);
         self.compiled
             .crossings
-            .eval_functions(
-                &self.buf[..self.compiled.inputs.len()],
-                t,
-                &opts,
-                g,
-                &mut self.scratch,
-            )
+            .eval_functions(&self.buf, t, &opts, g, &mut self.scratch)
             .map_err(|e| ResidualError::Fatal(e.to_string()))
     }
 }
