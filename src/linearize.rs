@@ -152,22 +152,17 @@ pub fn linearize(
     wrt.extend(input_vars.iter().map(|&v| u_leaf(v)));
     let nu = input_vars.len();
     let jac = |dae: &mut Dae, rows: &[NodeId]| -> Result<Vec<Vec<f64>>, Vec<Diagnostic>> {
-        let entries = dae
+        let jacobian = dae
             .jacobian(rows, &wrt)
             .map_err(|e| err(format!("cannot differentiate: {e}")))?;
         let mut m = vec![vec![0.0; wrt.len()]; rows.len()];
-        // All entries in one pass over the graph (shared subexpressions once).
-        let nodes: Vec<NodeId> = entries.iter().map(|e| e.node).collect();
-        let mut values = vec![0.0; nodes.len()];
-        dae.graph
-            .eval_many(&nodes, &env, &mut values)
-            .map_err(|x| {
-                vec![Diagnostic::new(
-                    Code::Evaluation,
-                    format!("a Jacobian entry cannot be evaluated at the operating point: {x}"),
-                )]
-            })?;
-        for (e, v) in entries.iter().zip(values) {
+        let values = jacobian.eval(&env).map_err(|x| {
+            vec![Diagnostic::new(
+                Code::Evaluation,
+                format!("a Jacobian entry cannot be evaluated at the operating point: {x}"),
+            )]
+        })?;
+        for (e, v) in jacobian.entries.iter().zip(values) {
             m[e.row][e.col] = v;
         }
         Ok(m)

@@ -83,7 +83,8 @@ impl<'a> Env<'a> {
         }
     }
 
-    fn leaf(&self, l: Leaf) -> Option<f64> {
+    /// The value of a leaf, if the environment has one.
+    pub fn leaf(&self, l: Leaf) -> Option<f64> {
         match l {
             Leaf::Sym(s) => self.syms.get(s.0 as usize).copied(),
             Leaf::Der(s) => self.ders.get(s.0 as usize).copied(),

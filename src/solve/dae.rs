@@ -16,7 +16,7 @@
 use std::collections::HashMap;
 
 use crate::diagnostics::{Code, Diagnostic, Span};
-use crate::expr::{ExprGraph, Leaf, NodeId, Sym};
+use crate::expr::{Env, EvalError, ExprGraph, JacobianEntry, Leaf, NodeId, Sym, Tape};
 use crate::flat::{self, Equation, Expr, FlatModel, StateSelect, VarId, Variability, WhenAction};
 use crate::structure::{self, dummy, Aliased, Structure};
 
@@ -129,9 +129,9 @@ pub struct Dae {
     pub known_start: Vec<f64>,
     /// How many times each original equation was differentiated (for reports).
     pub index: u32,
-    /// Symbolic Jacobians already built, by rows and columns: a sweep linearises the
-    /// same DAE at many points and needs them once.
-    pub jacobians: HashMap<(Vec<NodeId>, Vec<Leaf>), Vec<crate::expr::JacobianEntry>>,
+    /// Jacobians already built and compiled, by rows and columns: a sweep linearises
+    /// the same DAE at many points and needs each once.
+    pub jacobians: HashMap<(Vec<NodeId>, Vec<Leaf>), CompiledJacobian>,
     /// Algebraic unknowns solved symbolically and removed from `y` (see `eliminate`), in
     /// solving order: the value's node and the equation it was solved from. Checked for
     /// non-finite values so a failure still names that equation.
@@ -139,19 +139,64 @@ pub struct Dae {
 }
 
 impl Dae {
-    /// The sparse symbolic Jacobian d rows / d wrt (cached).
+    /// The sparse symbolic Jacobian d rows / d wrt, compiled (cached).
     pub fn jacobian(
         &mut self,
         rows: &[NodeId],
         wrt: &[Leaf],
-    ) -> Result<Vec<crate::expr::JacobianEntry>, crate::expr::ExprError> {
-        let key = (rows.to_vec(), wrt.to_vec());
-        if let Some(e) = self.jacobians.get(&key) {
-            return Ok(e.clone());
-        }
+    ) -> Result<&CompiledJacobian, crate::expr::ExprError> {
+        use std::collections::hash_map::Entry;
+        let slot = match self.jacobians.entry((rows.to_vec(), wrt.to_vec())) {
+            Entry::Occupied(e) => return Ok(e.into_mut()),
+            Entry::Vacant(v) => v,
+        };
         let entries = self.graph.jacobian(rows, wrt)?;
-        self.jacobians.insert(key, entries.clone());
-        Ok(entries)
+        let nodes: Vec<NodeId> = entries.iter().map(|e| e.node).collect();
+        let leaves: Vec<Leaf> = self
+            .graph
+            .reachable(&nodes)
+            .into_iter()
+            .filter_map(|x| match self.graph.node(x) {
+                crate::expr::Node::Leaf(l) => Some(l),
+                _ => None,
+            })
+            .collect();
+        let tape = Tape::compile(&self.graph, &nodes, &leaves)?;
+        Ok(slot.insert(CompiledJacobian {
+            entries,
+            tape,
+            leaves,
+        }))
+    }
+}
+
+/// A Jacobian built once and compiled to a tape over the leaves it reads, to evaluate at
+/// many points (the graph evaluator hashes every node on every call).
+#[derive(Debug, Clone)]
+pub struct CompiledJacobian {
+    pub entries: Vec<JacobianEntry>,
+    tape: Tape,
+    leaves: Vec<Leaf>,
+}
+
+impl CompiledJacobian {
+    /// The entries' values at `env` (the same values, bit for bit, as evaluating each
+    /// entry's node in the graph).
+    pub fn eval(&self, env: &Env<'_>) -> Result<Vec<f64>, EvalError> {
+        let inputs = self
+            .leaves
+            .iter()
+            .map(|&l| env.leaf(l).ok_or(EvalError::Unbound { leaf: l }))
+            .collect::<Result<Vec<f64>, EvalError>>()?;
+        let mut values = vec![0.0; self.entries.len()];
+        self.tape.eval_with(
+            &inputs,
+            env.time,
+            &env.options,
+            &mut values,
+            &mut Vec::new(),
+        )?;
+        Ok(values)
     }
 }
 
