@@ -38,9 +38,9 @@ fn somieski() -> (System, hand::Layout10) {
     let held = vec![false; compiled.crossings.len()];
     let sys = System::new(
         compiled,
+        known,
+        Vec::new(),
         Frozen {
-            known,
-            pre: Vec::new(),
             held,
             initial: false,
             lambda: None,

@@ -22,9 +22,9 @@ fn system(file: &str) -> System {
     let pre = vec![0.5; compiled.pre_sources.len()];
     System::new(
         compiled,
+        known,
+        pre,
         Frozen {
-            known,
-            pre,
             held,
             initial: false,
             lambda: None,

@@ -46,11 +46,10 @@ pub struct Compiled {
 /// The extra tape of the eliminated unknowns' values, in solving order.
 pub const DEFINITIONS: &str = "definitions";
 
-/// Values fixed between events, and work buffers.
+/// Evaluation state fixed between events, besides the known and `pre` values (which
+/// [`System`] keeps in its tape input buffer: see [`System::set_known`]).
 #[derive(Debug, Clone)]
 pub struct Frozen {
-    pub known: Vec<f64>,
-    pub pre: Vec<f64>,
     pub held: Vec<bool>,
     /// `initial()` is true during initialisation.
     pub initial: bool,
@@ -196,10 +195,12 @@ impl Compiled {
 }
 
 impl System {
-    pub fn new(compiled: Compiled, frozen: Frozen) -> System {
+    /// The system with known values `known` (in `compiled.known_vars` order) and `pre`
+    /// values (in `compiled.pre_sources` order); missing values are 0.
+    pub fn new(compiled: Compiled, known: Vec<f64>, pre: Vec<f64>, frozen: Frozen) -> System {
         let len = compiled.inputs.len();
         let nj = compiled.jacobian.entries.len();
-        System {
+        let mut sys = System {
             functions: None,
             compiled,
             frozen,
@@ -208,18 +209,57 @@ impl System {
             jac_values: vec![0.0; nj],
             last_error: None,
             blame: None,
+        };
+        for (slot, v) in sys.known_slots().iter_mut().zip(known) {
+            *slot = v;
+        }
+        sys.set_pre(&pre);
+        sys
+    }
+
+    /// The known values (parameters, discrete variables, inputs) in
+    /// `compiled.known_vars` order. They live in the tape input buffer, after y and y', so
+    /// an evaluation copies only y and y'.
+    pub fn known(&self) -> &[f64] {
+        let (start, k) = (2 * self.compiled.n, self.compiled.known_vars.len());
+        &self.buf[start..start + k]
+    }
+
+    fn known_slots(&mut self) -> &mut [f64] {
+        let (start, k) = (2 * self.compiled.n, self.compiled.known_vars.len());
+        &mut self.buf[start..start + k]
+    }
+
+    /// Set the `k`-th known value; whether it changed.
+    pub fn set_known(&mut self, k: usize, value: f64) -> bool {
+        match self.known_slots().get_mut(k) {
+            Some(slot) if *slot != value => {
+                *slot = value;
+                true
+            }
+            _ => false,
         }
     }
 
-    /// Fill the input buffer from y, y' and the frozen values.
+    /// The `pre` values in `compiled.pre_sources` order.
+    pub fn pre(&self) -> &[f64] {
+        let start = 2 * self.compiled.n + self.compiled.known_vars.len();
+        &self.buf[start..]
+    }
+
+    /// Set the `pre` values (in `compiled.pre_sources` order).
+    pub fn set_pre(&mut self, pre: &[f64]) {
+        let start = 2 * self.compiled.n + self.compiled.known_vars.len();
+        for (slot, v) in self.buf[start..].iter_mut().zip(pre) {
+            *slot = *v;
+        }
+    }
+
+    /// Put y and y' into the input buffer (the known and `pre` values are there already).
     fn load(&mut self, y: &[f64], yp: &[f64]) {
         let n = self.compiled.n;
         self.buf[..n].copy_from_slice(&y[..n]);
         self.buf[n..2 * n].copy_from_slice(&yp[..n]);
-        let k = self.frozen.known.len();
-        self.buf[2 * n..2 * n + k].copy_from_slice(&self.frozen.known);
-        let p = self.frozen.pre.len();
-        self.buf[2 * n + k..2 * n + k + p].copy_from_slice(&self.frozen.pre);
     }
 
     /// Evaluation options for the current frozen values.

@@ -159,9 +159,9 @@ impl Simulation {
         let held = vec![false; compiled.crossings.len()];
         let mut sys = System::new(
             compiled,
+            known,
+            pre,
             Frozen {
-                known,
-                pre,
                 held,
                 initial: true,
                 lambda: None,
@@ -296,7 +296,7 @@ impl Simulation {
         }
         sys.frozen.initial = true;
         sys.frozen.held = vec![false; sys.frozen.held.len()];
-        let pre = sys
+        let pre: Vec<f64> = sys
             .compiled
             .pre_sources
             .iter()
@@ -305,7 +305,7 @@ impl Simulation {
                 PreSource::Known(v) => self.dae.known_start.get(*v).copied().unwrap_or(0.0),
             })
             .collect();
-        sys.frozen.pre = pre;
+        sys.set_pre(&pre);
         self.last_state = None;
         Ok(())
     }
@@ -596,7 +596,7 @@ impl Simulation {
             .known_vars
             .iter()
             .copied()
-            .zip(sys.frozen.known.iter().copied())
+            .zip(sys.known().iter().copied())
             .collect();
         let pre: Vec<f64> = sys
             .compiled
@@ -607,7 +607,7 @@ impl Simulation {
                 PreSource::Known(v) => known.get(v).copied().unwrap_or(0.0),
             })
             .collect();
-        sys.frozen.pre = pre;
+        sys.set_pre(&pre);
     }
 
     fn handle_event(
@@ -875,14 +875,14 @@ impl OperatingState {
                 .known_vars
                 .iter()
                 .copied()
-                .zip(sys.frozen.known.iter().copied())
+                .zip(sys.known().iter().copied())
                 .collect(),
             pre: sys
                 .compiled
                 .pre_sources
                 .iter()
                 .copied()
-                .zip(sys.frozen.pre.iter().copied())
+                .zip(sys.pre().iter().copied())
                 .collect(),
             held: sys.frozen.held.clone(),
         }
@@ -890,13 +890,10 @@ impl OperatingState {
 }
 
 fn set_known(sys: &mut System, v: usize, value: f64) -> bool {
-    if let Some(k) = sys.compiled.known_vars.iter().position(|x| *x == v) {
-        if sys.frozen.known[k] != value {
-            sys.frozen.known[k] = value;
-            return true;
-        }
+    match sys.compiled.known_vars.iter().position(|x| *x == v) {
+        Some(k) => sys.set_known(k, value),
+        None => false,
     }
-    false
 }
 
 fn message_text(e: &flat::Expr) -> String {
