@@ -261,16 +261,20 @@ impl ExprGraph {
 
     /// The leaves (symbols, derivatives, left limits) an expression uses, sorted.
     pub fn support(&self, root: NodeId) -> Vec<Leaf> {
-        let mut v: Vec<Leaf> = self
-            .reachable(&[root])
+        let mut v = self.leaves(&[root]);
+        v.sort_unstable();
+        v
+    }
+
+    /// The leaves the expressions `roots` use, each once, in the order they are reached.
+    pub fn leaves(&self, roots: &[NodeId]) -> Vec<Leaf> {
+        self.reachable(roots)
             .into_iter()
             .filter_map(|n| match self.node(n) {
                 Node::Leaf(l) => Some(l),
                 _ => None,
             })
-            .collect();
-        v.sort_unstable();
-        v
+            .collect()
     }
 
     /// Does the expression use `time`?

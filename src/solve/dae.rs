@@ -152,15 +152,7 @@ impl Dae {
         };
         let entries = self.graph.jacobian(rows, wrt)?;
         let nodes: Vec<NodeId> = entries.iter().map(|e| e.node).collect();
-        let leaves: Vec<Leaf> = self
-            .graph
-            .reachable(&nodes)
-            .into_iter()
-            .filter_map(|x| match self.graph.node(x) {
-                crate::expr::Node::Leaf(l) => Some(l),
-                _ => None,
-            })
-            .collect();
+        let leaves = self.graph.leaves(&nodes);
         let tape = Tape::compile(&self.graph, &nodes, &leaves)?;
         Ok(slot.insert(CompiledJacobian {
             entries,

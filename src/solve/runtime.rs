@@ -110,15 +110,7 @@ impl Compiled {
         let mut pre_sources = Vec::new();
         let mut seen_known = std::collections::BTreeSet::new();
         let mut seen_pre = std::collections::BTreeSet::new();
-        let leaves: Vec<Leaf> = dae
-            .graph
-            .reachable(&roots)
-            .into_iter()
-            .filter_map(|x| match dae.graph.node(x) {
-                crate::expr::Node::Leaf(l) => Some(l),
-                _ => None,
-            })
-            .collect();
+        let leaves = dae.graph.leaves(&roots);
         for leaf in leaves {
             match leaf {
                 Leaf::Sym(s) if s.0 >= known_base && s.0 < y_base => {
