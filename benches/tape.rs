@@ -76,33 +76,30 @@ fn point(l: &hand::Layout10) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// The tape's iteration matrix `dF/dy + cj dF/dy'`, dense row-major with the rows in the
-/// hand-written order, as `System::jacobian` forms it: each entry added into its
-/// precomputed slot (from [`slots`]).
+/// hand-written order, as IDA receives it: `System::eval_iteration_into` (the Jacobian
+/// callback's values, one per pattern slot), then copied to the dense positions as the
+/// sink does (from [`dense_positions`]).
 fn tape_iteration_matrix(
     sys: &mut System,
     y: &[f64],
     yp: &[f64],
     cj: f64,
-    slots: &[(usize, bool)],
+    positions: &[usize],
+    values: &mut [f64],
     j: &mut [f64],
 ) {
     j[..100].fill(0.0);
-    let Ok(vals) = sys.eval_jacobian_entries(0.0, y, yp) else {
-        panic!("Jacobian tape failed")
-    };
-    for (v, &(slot, is_yp)) in vals.iter().zip(slots) {
-        j[slot] += if is_yp { cj * v } else { *v };
+    if let Err(e) = sys.eval_iteration_into(0.0, cj, y, yp, values) {
+        panic!("iteration matrix failed: {e}")
+    }
+    for (v, &pos) in values.iter().zip(positions) {
+        j[pos] = *v;
     }
 }
 
-/// Dense slot and ∂/∂y' flag of each Jacobian entry, rows in hand-written order `row_of`
-/// (what `Compiled::jac_slots` holds for the runtime).
-fn slots(row_of: &[usize; 10], entries: &[(usize, usize)]) -> Vec<(usize, bool)> {
-    let n = 10;
-    entries
-        .iter()
-        .map(|&(r, c)| (row_of[r] * n + c % n, c >= n))
-        .collect()
+/// Dense row-major position of each pattern slot, rows in hand-written order `row_of`.
+fn dense_positions(row_of: &[usize; 10], pattern: &[(usize, usize)]) -> Vec<usize> {
+    pattern.iter().map(|&(r, c)| row_of[r] * 10 + c).collect()
 }
 
 fn bench(c: &mut Criterion) {
@@ -138,8 +135,9 @@ fn bench(c: &mut Criterion) {
     }
     let cj = 1234.5;
     let (mut jt, mut jh) = (vec![0.0; 100], vec![0.0; 100]);
-    let slots = slots(&row_of, &sys.compiled.jacobian.entries);
-    tape_iteration_matrix(&mut sys, &y, &yp, cj, &slots, &mut jt);
+    let positions = dense_positions(&row_of, &sys.compiled.pattern);
+    let mut values = vec![0.0; positions.len()];
+    tape_iteration_matrix(&mut sys, &y, &yp, cj, &positions, &mut values, &mut jt);
     hand::dae10_iteration_matrix(&p, &l, &y, cj, &mut jh);
     for (i, (a, b)) in jt.iter().zip(&jh).enumerate() {
         // Rows may differ in sign (lhs - rhs written the other way round).
@@ -179,7 +177,8 @@ fn bench(c: &mut Criterion) {
                 black_box(&y),
                 black_box(&yp),
                 black_box(cj),
-                &slots,
+                &positions,
+                &mut values,
                 &mut jt,
             );
             black_box(&jt);

@@ -31,8 +31,8 @@ pub struct Compiled {
     /// ∂F/∂y (columns < n) and ∂F/∂y' (columns ≥ n), as sparse entries.
     pub jacobian: JacobianTape,
     pub pattern: Vec<(usize, usize)>,
-    /// Per Jacobian entry: its slot in `pattern` and whether it is a ∂/∂y' entry.
-    jac_slots: Vec<(usize, bool)>,
+    /// How the Jacobian entries make up the iteration matrix's slots.
+    assembly: Assembly,
     pub crossings: CrossingTape,
     /// Any extra tapes compiled over the same inputs, by name.
     pub extra: HashMap<&'static str, Tape>,
@@ -41,6 +41,62 @@ pub struct Compiled {
     /// Readable text of the equation behind each eliminated unknown (`dae.definitions`,
     /// whose values are the extra tape [`DEFINITIONS`]).
     pub definition_text: Vec<String>,
+}
+
+/// How the Jacobian entries (∂F/∂y columns < n, ∂F/∂y' columns ≥ n) make up the slots of
+/// the iteration matrix `∂F/∂y + cj ∂F/∂y'`: each slot is set by the first entry that
+/// reaches it and added to by the second (its ∂/∂y' partner). Four lists of
+/// `(entry, slot)` rather than one with flags, so filling takes no branch and no zeroing
+/// pass.
+#[derive(Debug, Clone, Default)]
+struct Assembly {
+    set_y: Vec<(u32, u32)>,
+    set_yp: Vec<(u32, u32)>,
+    add_y: Vec<(u32, u32)>,
+    add_yp: Vec<(u32, u32)>,
+}
+
+impl Assembly {
+    /// The pattern (each `(row, column of y)` once, in the order the entries first reach
+    /// it) and the assembly of `entries` into it.
+    fn new(entries: &[(usize, usize)], n: usize) -> (Vec<(usize, usize)>, Assembly) {
+        let mut slot_of: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut pattern = Vec::new();
+        let mut a = Assembly::default();
+        for (k, &(r, c)) in entries.iter().enumerate() {
+            let col = c % n.max(1);
+            let mut first = false;
+            let slot = *slot_of.entry((r, col)).or_insert_with(|| {
+                first = true;
+                pattern.push((r, col));
+                pattern.len() - 1
+            });
+            let list = match (first, c >= n) {
+                (true, false) => &mut a.set_y,
+                (true, true) => &mut a.set_yp,
+                (false, false) => &mut a.add_y,
+                (false, true) => &mut a.add_yp,
+            };
+            list.push((k as u32, slot as u32));
+        }
+        (pattern, a)
+    }
+
+    /// The slots' values from the entries' values.
+    fn fill(&self, entries: &[f64], cj: f64, out: &mut [f64]) {
+        for &(k, s) in &self.set_y {
+            out[s as usize] = entries[k as usize];
+        }
+        for &(k, s) in &self.set_yp {
+            out[s as usize] = cj * entries[k as usize];
+        }
+        for &(k, s) in &self.add_y {
+            out[s as usize] += entries[k as usize];
+        }
+        for &(k, s) in &self.add_yp {
+            out[s as usize] += cj * entries[k as usize];
+        }
+    }
 }
 
 /// The extra tape of the eliminated unknowns' values, in solving order.
@@ -139,17 +195,7 @@ impl Compiled {
         let residual = Tape::compile(&dae.graph, &dae.residuals, &inputs)?;
         let wrt: Vec<Leaf> = inputs[..2 * n].to_vec();
         let jacobian = JacobianTape::compile(&mut dae.graph, &dae.residuals, &wrt, &inputs)?;
-        let mut slot_of: HashMap<(usize, usize), usize> = HashMap::new();
-        let mut pattern = Vec::new();
-        let mut jac_slots = Vec::new();
-        for &(r, c) in &jacobian.entries {
-            let col = c % n.max(1);
-            let slot = *slot_of.entry((r, col)).or_insert_with(|| {
-                pattern.push((r, col));
-                pattern.len() - 1
-            });
-            jac_slots.push((slot, c >= n));
-        }
+        let (pattern, assembly) = Assembly::new(&jacobian.entries, n);
         let crossings = CrossingTape::compile(&dae.graph, &inputs)?;
         let mut tapes = HashMap::new();
         for (name, nodes) in extra {
@@ -171,7 +217,7 @@ impl Compiled {
             residual,
             jacobian,
             pattern,
-            jac_slots,
+            assembly,
             crossings,
             extra: tapes,
         })
@@ -373,10 +419,7 @@ impl System {
         out: &mut [f64],
     ) -> Result<(), EvalError> {
         self.eval_jacobian_entries(t, y, yp)?;
-        out.fill(0.0);
-        for (v, &(slot, is_yp)) in self.jac_values.iter().zip(&self.compiled.jac_slots) {
-            out[slot] += if is_yp { cj * v } else { *v };
-        }
+        self.compiled.assembly.fill(&self.jac_values, cj, out);
         Ok(())
     }
 }
