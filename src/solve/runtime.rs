@@ -259,13 +259,18 @@ impl System {
     /// `compiled.known_vars` order. They live in the tape input buffer, after y and y', so
     /// an evaluation copies only y and y'.
     pub fn known(&self) -> &[f64] {
-        let (start, k) = (2 * self.compiled.n, self.compiled.known_vars.len());
-        &self.buf[start..start + k]
+        &self.buf[self.known_range()]
     }
 
     fn known_slots(&mut self) -> &mut [f64] {
-        let (start, k) = (2 * self.compiled.n, self.compiled.known_vars.len());
-        &mut self.buf[start..start + k]
+        let range = self.known_range();
+        &mut self.buf[range]
+    }
+
+    /// Where the known values sit in the input buffer; the `pre` values follow.
+    fn known_range(&self) -> std::ops::Range<usize> {
+        let start = 2 * self.compiled.n;
+        start..start + self.compiled.known_vars.len()
     }
 
     /// Set the `k`-th known value; whether it changed.
@@ -281,13 +286,12 @@ impl System {
 
     /// The `pre` values in `compiled.pre_sources` order.
     pub fn pre(&self) -> &[f64] {
-        let start = 2 * self.compiled.n + self.compiled.known_vars.len();
-        &self.buf[start..]
+        &self.buf[self.known_range().end..]
     }
 
     /// Set the `pre` values (in `compiled.pre_sources` order).
     pub fn set_pre(&mut self, pre: &[f64]) {
-        let start = 2 * self.compiled.n + self.compiled.known_vars.len();
+        let start = self.known_range().end;
         for (slot, v) in self.buf[start..].iter_mut().zip(pre) {
             *slot = *v;
         }
@@ -418,6 +422,13 @@ impl System {
         yp: &[f64],
         out: &mut [f64],
     ) -> Result<(), EvalError> {
+        if out.len() != self.compiled.pattern.len() {
+            return Err(EvalError::Shape {
+                what: "iteration matrix slots",
+                expected: self.compiled.pattern.len(),
+                got: out.len(),
+            });
+        }
         self.eval_jacobian_entries(t, y, yp)?;
         self.compiled.assembly.fill(&self.jac_values, cj, out);
         Ok(())
