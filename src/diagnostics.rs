@@ -1,8 +1,10 @@
 //! Source files, spans and the one `Diagnostic` type every stage reports through.
 //!
 //! Stages never print: they return `Diagnostic`s carrying a stable code (E0xx parse,
-//! E1xx names and lookup, E2xx types, modifiers and balance, E3xx numerics, E9xx CLI and
-//! I/O) and a primary span. Only the CLI renders them (with miette), so the library stays
+//! E1xx names and lookup, E2xx types, modifiers and balance, E3xx numerics, E4xx units,
+//! E9xx CLI and I/O) and a primary span. Warnings carry `W` codes with the same digits'
+//! meaning; a warning that an option turns into an error (`--units=strict`,
+//! `--check-bounds=error`) is reported with its own `E` code. Only the CLI renders them (with miette), so the library stays
 //! free of terminal concerns.
 
 use std::fmt;
@@ -219,9 +221,23 @@ impl Diagnostic {
         self.code.is_numerical()
     }
 
+    /// A warning (its code starts with `W`): shown, never the reason a command fails.
+    pub fn is_warning(&self) -> bool {
+        self.code.is_warning()
+    }
+
+    /// "error" or "warning", as the message starts.
+    pub fn severity(&self) -> &'static str {
+        if self.is_warning() {
+            "warning"
+        } else {
+            "error"
+        }
+    }
+
     /// Plain one-line-per-item rendering, for tests and logs.
     pub fn render_plain(&self, sources: &SourceMap) -> String {
-        let mut out = format!("error[{}]: {}", self.code, self.message);
+        let mut out = format!("{}[{}]: {}", self.severity(), self.code, self.message);
         if let Some(span) = self.span {
             out.push_str(&format!("\n  --> {}", sources.location(span)));
             let snip = sources.snippet(span);
@@ -252,7 +268,7 @@ impl Diagnostic {
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "error[{}]: {}", self.code, self.message)
+        write!(f, "{}[{}]: {}", self.severity(), self.code, self.message)
     }
 }
 
@@ -321,6 +337,8 @@ codes! {
     MissingValue = "E211",
     /// Structurally singular system.
     Singular = "E212",
+    /// A parameter's value lies outside its declared `min`/`max`.
+    ParameterOutOfBounds = "E213",
     /// Numerical failure during evaluation (division by zero, domain error).
     Evaluation = "E301",
     /// Initialisation did not converge.
@@ -329,15 +347,52 @@ codes! {
     Solver = "E303",
     /// `assert` violated.
     Assertion = "E304",
+    /// A variable became non-finite or exceeded `--max-abs` (the run diverged).
+    Divergence = "E305",
+    /// A variable left its `min`/`max` during a run, with `--check-bounds=error`.
+    VariableOutOfBounds = "E306",
+    /// The units of an equation's sides disagree (with `--units=strict`).
+    UnitMismatch = "E401",
+    /// A `unit` string that is not a Modelica unit expression (with `--units=strict`).
+    UnitSyntax = "E402",
+    /// An offset unit (`degC`, `degF`) used in arithmetic (with `--units=strict`).
+    UnitOffset = "E403",
     /// Bad command-line arguments.
     Cli = "E901",
     /// File could not be read or written.
     Io = "E902",
+    /// Warning: a connector of a component is connected to nothing.
+    UnconnectedConnector = "W201",
+    /// Warning: the initial system has fewer equations than it needs; start values of
+    /// the named variables were used as initial conditions.
+    InitialUnderSpecified = "W202",
+    /// Warning: the initial system has more equations than it needs; the named ones were
+    /// left out because they are consistent with the rest.
+    InitialOverSpecified = "W203",
+    /// Warning: a variable left its `min`/`max` during a run (`--check-bounds=warn`).
+    VariableOutOfBoundsWarning = "W301",
+    /// Warning: the integrator or the initialisation reported a problem it recovered from.
+    SolverWarning = "W302",
+    /// Warning: a sweep grid point failed; its row holds NaN and its error code.
+    SweepPointFailed = "W303",
+    /// Warning: an `assert(..., level = AssertionLevel.warning)` whose condition is false.
+    AssertionWarning = "W304",
+    /// Warning: the units of an equation's sides disagree.
+    UnitMismatchWarning = "W401",
+    /// Warning: a `unit` string that is not a Modelica unit expression.
+    UnitSyntaxWarning = "W402",
+    /// Warning: an offset unit (`degC`, `degF`) used in arithmetic.
+    UnitOffsetWarning = "W403",
 }
 
 impl Code {
     pub fn is_numerical(self) -> bool {
         self.as_str().starts_with("E3")
+    }
+
+    /// A `W` code: reported, but never the reason a command fails.
+    pub fn is_warning(self) -> bool {
+        self.as_str().starts_with('W')
     }
 }
 
@@ -362,6 +417,17 @@ mod tests {
         assert_eq!(f.line_col(3), (2, 1));
         assert_eq!(f.line_col(7), (4, 1));
         assert_eq!(f.line_col(100), (4, 2));
+    }
+
+    #[test]
+    fn warnings_are_told_apart_by_their_code() {
+        let w = Diagnostic::new(Code::UnconnectedConnector, "x");
+        let e = Diagnostic::new(Code::UnitMismatch, "x");
+        assert!(w.is_warning() && !w.is_numerical());
+        assert!(!e.is_warning());
+        assert_eq!(w.to_string(), "warning[W201]: x");
+        assert_eq!(e.to_string(), "error[E401]: x");
+        assert!(Diagnostic::new(Code::Divergence, "x").is_numerical());
     }
 
     #[test]

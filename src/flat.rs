@@ -636,6 +636,8 @@ pub struct FlatModel {
     pub initial_algorithms: Vec<Algorithm>,
     pub functions: IndexMap<String, Function>,
     pub experiment: Experiment,
+    /// Warnings found while flattening (W-codes), shown by every model command.
+    pub warnings: Vec<crate::diagnostics::Diagnostic>,
 }
 
 impl FlatModel {

@@ -14,7 +14,10 @@
 //! - `csv:` and `csv-last:` the CSV a failed simulation keeps and the time of its last row;
 //! - `generate:` a generator (below) that writes `$FILE` at run time, for inputs too big or
 //!   too strange to commit (deep nesting, MB-size files, binary and empty files);
-//! - `body:` in a `.case` file, the name under `$OUT` for the text after the `// ---` line.
+//! - `body:` in a `.case` file, the name under `$OUT` for the text after the `// ---` line;
+//! - `warning:` `CODE [AT]` a warning stderr must show (repeatable), with `AT` a location
+//!   inside that warning's report as for `at:`; `no-warning:` a code stderr must not show.
+//!   A case whose point is a warning has `exit: 0` and `code: none`.
 //!
 //! For every case: the exit code, the first code, the location and the messages must be
 //! as stated; stderr never shows a panic (`panicked`, `RUST_BACKTRACE`, oleo's own
@@ -44,6 +47,8 @@ struct Case {
     generate: Option<String>,
     body_name: Option<String>,
     body: Option<String>,
+    warnings: Vec<(String, Option<String>)>,
+    no_warnings: Vec<String>,
 }
 
 fn bad_dir() -> PathBuf {
@@ -97,6 +102,14 @@ fn parse_case(path: &Path) -> Result<Case, String> {
             }
             "generate" => case.generate = Some(value),
             "body" => case.body_name = Some(value),
+            "warning" => {
+                let (code, at) = match value.split_once(' ') {
+                    Some((c, a)) => (c.to_string(), Some(a.trim().to_string())),
+                    None => (value.clone(), None),
+                };
+                case.warnings.push((code, at));
+            }
+            "no-warning" => case.no_warnings.push(value),
             _ => {} // a plain comment line
         }
     }
@@ -111,16 +124,16 @@ fn parse_case(path: &Path) -> Result<Case, String> {
     if case.command.is_empty() || case.code.is_empty() || case.at.is_empty() {
         return Err("needs `oleo:`, `code:` and `at:` headers".into());
     }
-    if !(case.exit == 1 || case.exit == 2) {
+    let warning_case = case.exit == 0 && case.code == "none" && !case.warnings.is_empty();
+    if !(case.exit == 1 || case.exit == 2 || warning_case) {
         return Err(format!(
-            "`exit:` must be 1 or 2 (a failure), got {}",
+            "`exit:` must be 1 or 2 (a failure), or 0 with `code: none` and a `warning:`, got {}",
             case.exit
         ));
     }
-    if let Some((k, _)) = seen
-        .iter()
-        .find(|(k, &n)| n > 1 && *k != "message" && *k != "what")
-    {
+    if let Some((k, _)) = seen.iter().find(|(k, &n)| {
+        n > 1 && !matches!(k.as_str(), "message" | "what" | "warning" | "no-warning")
+    }) {
         return Err(format!("the header key `{k}` is repeated"));
     }
     Ok(case)
@@ -262,7 +275,8 @@ fn split_args(cmd: &str) -> Vec<String> {
     out
 }
 
-/// The first diagnostic code on stderr: a miette header line (`E102`) or `error[E902]`.
+/// The first error code on stderr: a miette header line (`E102`) or `error[E902]`.
+/// Warnings (`W` codes) are not errors and are skipped.
 fn first_code(stderr: &str) -> Option<String> {
     let is_code =
         |s: &str| s.len() == 4 && s.starts_with('E') && s[1..].chars().all(|c| c.is_ascii_digit());
@@ -281,6 +295,39 @@ fn first_code(stderr: &str) -> Option<String> {
         }
     }
     None
+}
+
+/// Each diagnostic on stderr as (code, its text up to the next one): miette's header
+/// line (`W201`, `E102`) or a plain `warning[W201]` / `error[E902]` line starts one.
+fn reports_by_code(stderr: &str) -> Vec<(String, String)> {
+    let is_code = |s: &str| {
+        s.len() == 4
+            && (s.starts_with('E') || s.starts_with('W'))
+            && s[1..].chars().all(|c| c.is_ascii_digit())
+    };
+    let mut out: Vec<(String, String)> = Vec::new();
+    for line in stderr.lines() {
+        let t = line.trim();
+        let plain = ["warning[", "error["].iter().find_map(|p| {
+            let rest = t.strip_prefix(p)?;
+            let end = rest.find(']')?;
+            is_code(&rest[..end]).then(|| rest[..end].to_string())
+        });
+        let code = if is_code(t) {
+            Some(t.to_string())
+        } else {
+            plain
+        };
+        match (code, out.last_mut()) {
+            (Some(c), _) => out.push((c, line.to_string())),
+            (None, Some((_, text))) => {
+                text.push('\n');
+                text.push_str(line);
+            }
+            (None, None) => {}
+        }
+    }
+    out
 }
 
 fn last_csv_time(path: &Path) -> Result<(usize, f64), String> {
@@ -388,18 +435,41 @@ fn run_case(case: &Case, scratch: &Path) -> Result<Duration, String> {
         (want, Some(c)) if c == want => {}
         (want, got) => problems.push(format!("first code {got:?}, expected {want}")),
     }
-    if case.at != "none" {
-        let is_line_col = case
-            .at
+    let location = |at: &str| {
+        let is_line_col = at
             .split_once(':')
             .is_some_and(|(l, c)| l.parse::<u32>().is_ok() && c.parse::<u32>().is_ok());
-        let want = if is_line_col {
-            format!("{}:{}", file.display(), case.at)
+        if is_line_col {
+            format!("{}:{}", file.display(), at)
         } else {
-            subst(&case.at)
-        };
+            subst(at)
+        }
+    };
+    if case.at != "none" {
+        let want = location(&case.at);
         if !stderr.contains(&format!("[{want}]")) && !stderr.contains(&want) {
             problems.push(format!("location `{want}` not in the message"));
+        }
+    }
+    let reports = reports_by_code(&stderr);
+    for (code, at) in &case.warnings {
+        let found: Vec<&String> = reports
+            .iter()
+            .filter(|(c, _)| c == code)
+            .map(|(_, text)| text)
+            .collect();
+        if found.is_empty() {
+            problems.push(format!("no warning {code}"));
+        } else if let Some(at) = at {
+            let want = location(at);
+            if !found.iter().any(|t| t.contains(&want)) {
+                problems.push(format!("no warning {code} at `{want}`"));
+            }
+        }
+    }
+    for code in &case.no_warnings {
+        if reports.iter().any(|(c, _)| c == code) {
+            problems.push(format!("warning {code} shown, expected none"));
         }
     }
     for m in &case.messages {
@@ -502,4 +572,23 @@ fn the_checker_rejects_wrong_expectations() {
         );
     }
     let _ = std::fs::remove_dir_all(&scratch);
+}
+
+/// Every code oleo can report has its row in `docs/errors.md` (the table users read).
+#[test]
+fn every_code_is_documented() {
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/errors.md"))
+        .expect("docs/errors.md");
+    let missing: Vec<&str> = oleo::diagnostics::Code::all()
+        .iter()
+        .map(|c| c.as_str())
+        .filter(|c| {
+            !doc.lines()
+                .any(|l| l.starts_with(&format!("| {c} ")) || l.contains(&format!("/ {c} |")))
+        })
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "codes without a row in docs/errors.md: {missing:?}"
+    );
 }

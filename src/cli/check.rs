@@ -6,10 +6,9 @@ use std::process::ExitCode;
 
 use clap::Args;
 
-use oleo::driver;
 use oleo::flatten::check_balance;
 
-use super::{out, print_timings, report, request, ModelArgs};
+use super::{flatten_model, out, print_timings, report, request, ModelArgs};
 
 #[derive(Args)]
 pub struct CheckArgs {
@@ -26,10 +25,9 @@ pub fn check(cargs: &CheckArgs) -> ExitCode {
     if cargs.timings {
         oleo::timing::enable();
     }
-    let (lib, flat) = driver::flatten_request(&request!(args));
-    let flat = match flat {
-        Ok(f) => f,
-        Err(errs) => return report(&lib.sources, &errs),
+    let (lib, flat) = match flatten_model(&request!(args)) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let t_balance = std::time::Instant::now();
     let b = match check_balance(&flat) {
@@ -87,10 +85,9 @@ pub fn check(cargs: &CheckArgs) -> ExitCode {
 }
 
 pub fn flatten(args: &ModelArgs, out: Option<PathBuf>) -> ExitCode {
-    let (lib, flat) = driver::flatten_request(&request!(args));
-    let flat = match flat {
-        Ok(f) => f,
-        Err(errs) => return report(&lib.sources, &errs),
+    let (_lib, flat) = match flatten_model(&request!(args)) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let text = flat.to_string();
     let written = match &out {

@@ -7,10 +7,9 @@ use std::process::ExitCode;
 use clap::Args;
 
 use oleo::diagnostics::SourceMap;
-use oleo::driver;
 use oleo::flatten::check_balance;
 
-use super::{cli_error, out, report, request, ModelArgs, NullSink};
+use super::{cli_error, flatten_model, out, report, request, ModelArgs, NullSink};
 
 #[derive(Args)]
 pub struct LinearizeArgs {
@@ -71,10 +70,9 @@ pub fn linearize(args: &LinearizeArgs) -> ExitCode {
             }
         },
     };
-    let (lib, flat) = driver::flatten_request(&request!(args.model));
-    let flat = match flat {
-        Ok(f) => f,
-        Err(errs) => return report(&lib.sources, &errs),
+    let (lib, flat) = match flatten_model(&request!(args.model)) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     if let Err(errs) = check_balance(&flat) {
         return report(&lib.sources, &errs);

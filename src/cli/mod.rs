@@ -10,7 +10,9 @@ use miette::{
 };
 
 use oleo::diagnostics::{Diagnostic, SourceMap};
-use oleo::driver::ModelRequest;
+use oleo::driver::{self, ModelRequest};
+use oleo::flat::FlatModel;
+use oleo::library::Library;
 
 pub mod bode;
 pub mod check;
@@ -194,8 +196,46 @@ pub fn read_state_space(
     Ok((lin, ss))
 }
 
-/// Render diagnostics to stderr and return the exit code they call for.
-pub fn report(sources: &SourceMap, errs: &[Diagnostic]) -> ExitCode {
+/// Load and flatten a model command's model; its warnings are shown here, its errors
+/// rendered into the exit code.
+pub fn flatten_model(req: &ModelRequest) -> Result<(Library, FlatModel), ExitCode> {
+    let (lib, flat) = driver::flatten_request(req);
+    match flat {
+        Ok(f) => {
+            warn(&lib.sources, &f.warnings);
+            Ok((lib, f))
+        }
+        Err(errs) => Err(report(&lib.sources, &errs)),
+    }
+}
+
+/// Render diagnostics to stderr and return the exit code they call for: 2 when an error
+/// is numerical (E3xx), else 1. Warnings among them are shown and do not count.
+pub fn report(sources: &SourceMap, diags: &[Diagnostic]) -> ExitCode {
+    let mut numerical = false;
+    let mut errors = 0;
+    for d in diags {
+        if !d.is_warning() {
+            errors += 1;
+            numerical |= d.is_numerical();
+        }
+        render(sources, d);
+    }
+    if errors > 1 {
+        eprintln!("{errors} errors");
+    }
+    ExitCode::from(if numerical { 2 } else { 1 })
+}
+
+/// Render warnings to stderr (a run that goes on, or has succeeded).
+pub fn warn(sources: &SourceMap, warnings: &[Diagnostic]) {
+    for d in warnings {
+        render(sources, d);
+    }
+}
+
+/// One diagnostic on stderr, through miette (plain text if that fails).
+fn render(sources: &SourceMap, d: &Diagnostic) {
     let handler = GraphicalReportHandler::new_themed(
         if std::env::var_os("NO_COLOR").is_some() || !is_tty() {
             GraphicalTheme::unicode_nocolor()
@@ -203,20 +243,12 @@ pub fn report(sources: &SourceMap, errs: &[Diagnostic]) -> ExitCode {
             GraphicalTheme::unicode()
         },
     );
-    let mut numerical = false;
-    for d in errs {
-        numerical |= d.is_numerical();
-        let mut text = String::new();
-        let rendered = render_one(sources, d);
-        if handler.render_report(&mut text, rendered.as_ref()).is_err() {
-            text = d.render_plain(sources);
-        }
-        eprintln!("{text}");
+    let mut text = String::new();
+    let rendered = render_one(sources, d);
+    if handler.render_report(&mut text, rendered.as_ref()).is_err() {
+        text = d.render_plain(sources);
     }
-    if errs.len() > 1 {
-        eprintln!("{} errors", errs.len());
-    }
-    ExitCode::from(if numerical { 2 } else { 1 })
+    eprintln!("{text}");
 }
 
 fn is_tty() -> bool {
@@ -226,7 +258,14 @@ fn is_tty() -> bool {
 
 /// A miette report for one diagnostic, with its source file and labels.
 fn render_one(sources: &SourceMap, d: &Diagnostic) -> Report {
-    let mut md = MietteDiagnostic::new(d.message.clone()).with_code(d.code.as_str());
+    let severity = if d.is_warning() {
+        miette::Severity::Warning
+    } else {
+        miette::Severity::Error
+    };
+    let mut md = MietteDiagnostic::new(d.message.clone())
+        .with_code(d.code.as_str())
+        .with_severity(severity);
     let mut help = d.help.clone().unwrap_or_default();
     for n in &d.notes {
         if !help.is_empty() {

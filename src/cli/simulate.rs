@@ -6,10 +6,9 @@ use std::process::ExitCode;
 use clap::Args;
 
 use oleo::diagnostics::Diagnostic;
-use oleo::driver;
 use oleo::flatten::check_balance;
 
-use super::{print_timings, report, request, ModelArgs};
+use super::{flatten_model, print_timings, report, request, warn, ModelArgs};
 
 #[derive(Args)]
 pub struct SimulateArgs {
@@ -98,10 +97,9 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
     if args.timings {
         oleo::timing::enable();
     }
-    let (lib, flat) = driver::flatten_request(&request!(args.model));
-    let flat = match flat {
-        Ok(f) => f,
-        Err(errs) => return report(&lib.sources, &errs),
+    let (lib, flat) = match flatten_model(&request!(args.model)) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     if let Err(errs) = check_balance(&flat) {
         return report(&lib.sources, &errs);
@@ -160,8 +158,9 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
     if let Some(Err(e)) = rows {
         return report(&lib.sources, &[e.into()]);
     }
-    for w in &stats.warnings {
-        eprintln!("warning: {w}");
+    warn(&lib.sources, &stats.warnings);
+    for n in &stats.notes {
+        eprintln!("note: {n}");
     }
     if let Some(plot) = &args.plot {
         let units: Vec<Option<String>> = sink

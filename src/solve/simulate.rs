@@ -69,7 +69,10 @@ pub struct RunStats {
     pub states: usize,
     pub unknowns: usize,
     pub index: u32,
-    pub warnings: Vec<String>,
+    /// Warnings of the run (W3xx), in the order they arose.
+    pub warnings: Vec<Diagnostic>,
+    /// Informational messages (e.g. the model called `terminate()`).
+    pub notes: Vec<String>,
 }
 
 /// A prepared simulation (built and compiled, not yet initialised).
@@ -481,7 +484,11 @@ impl Simulation {
         stats.steps += st.steps;
         stats.residual_evals += st.residual_evals;
         stats.jacobian_evals += st.jacobian_evals;
-        stats.warnings.extend(ida.take_warnings());
+        stats.warnings.extend(
+            ida.take_warnings()
+                .into_iter()
+                .map(|w| Diagnostic::new(Code::SolverWarning, w)),
+        );
         Ok(stats)
     }
 
@@ -521,7 +528,10 @@ impl Simulation {
         let mut out = vec![0.0; self.n_outputs];
         if let Err(e) = sys.eval_extra(OUTPUTS, t, y, yp, &mut out) {
             // Keep going: a non-finite output is reported as such in the file.
-            stats.warnings.push(format!("at t = {t}: {e}"));
+            stats.warnings.push(Diagnostic::new(
+                Code::SolverWarning,
+                format!("at t = {t}: {e}"),
+            ));
         }
         sink.row(t, &out).map_err(|d| vec![d])?;
         stats.rows += 1;
@@ -545,9 +555,13 @@ impl Simulation {
             if *v == 0.0 {
                 let msg = message_text(&c.message);
                 if c.warning {
-                    stats
-                        .warnings
-                        .push(format!("assertion warning at t = {t}: {msg}"));
+                    stats.warnings.push(
+                        Diagnostic::new(
+                            Code::AssertionWarning,
+                            format!("assertion warning at t = {t}: {msg}"),
+                        )
+                        .at(c.span),
+                    );
                 } else {
                     return Err(vec![Diagnostic::new(
                         Code::Assertion,
@@ -705,7 +719,7 @@ impl Simulation {
                             }
                             Action::Terminate { message } => {
                                 if fire {
-                                    stats.warnings.push(format!(
+                                    stats.notes.push(format!(
                                         "terminate() at t = {t}: {}",
                                         message_text(message)
                                     ));
