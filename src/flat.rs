@@ -565,7 +565,24 @@ pub struct Variable {
     pub state_select: StateSelect,
     pub description: Option<String>,
     pub protected: bool,
+    /// The declaration.
     pub span: Span,
+    /// Where the binding and each attribute got their values (the modifier or `--param`
+    /// that won), so a diagnostic can point at the user's text, not the declaration.
+    pub spans: AttrSpans,
+}
+
+/// Source of a variable's binding and attributes: the expression that set each, if any.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AttrSpans {
+    pub binding: Option<Span>,
+    pub start: Option<Span>,
+    pub fixed: Option<Span>,
+    pub min: Option<Span>,
+    pub max: Option<Span>,
+    pub nominal: Option<Span>,
+    pub unit: Option<Span>,
+    pub display_unit: Option<Span>,
 }
 
 impl Variable {
@@ -590,6 +607,7 @@ impl Variable {
             description: None,
             protected: false,
             span,
+            spans: AttrSpans::default(),
         }
     }
 

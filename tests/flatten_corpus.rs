@@ -117,3 +117,42 @@ fn broken_models_report_the_expected_code_and_location() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// `Variable::spans` points at the text that set each attribute: the innermost modifier
+/// that won, or the `--param` override, not the declaration.
+#[test]
+fn attribute_spans_point_at_the_text_that_set_them() {
+    let dir = std::env::temp_dir().join(format!("oleo-attr-spans-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("Spans.mo");
+    let text = "package Spans\n  model Part\n    parameter Real J(min = 0) = 1;\n    Real x(start = 2, fixed = true);\n  equation\n    der(x) = -x/J;\n  end Part;\n  model Top\n    Part p(J = 3, x(start = 5));\n  end Top;\nend Spans;\n";
+    std::fs::write(&path, text).unwrap();
+    let req = ModelRequest {
+        file: path.clone(),
+        model: Some("Spans.Top".into()),
+        params: vec!["p.J=4".into()],
+        ignore_env: true,
+        ..Default::default()
+    };
+    let (lib, flat) = flatten_request(&req);
+    let flat = flat.expect("flattens");
+    let var = |n: &str| &flat.variables[flat.var_id(n).expect(n)];
+    let snip =
+        |s: Option<oleo::diagnostics::Span>| lib.sources.snippet(s.expect("a span")).to_string();
+    let at = |s: Option<oleo::diagnostics::Span>| lib.sources.location(s.expect("a span"));
+    assert_eq!(snip(var("p.J").spans.binding), "4");
+    assert!(
+        at(var("p.J").spans.binding).contains("--param"),
+        "{}",
+        at(var("p.J").spans.binding)
+    );
+    assert_eq!(snip(var("p.J").spans.min), "0");
+    assert_eq!(snip(var("p.x").spans.start), "5");
+    assert!(
+        at(var("p.x").spans.start).ends_with("Spans.mo:9:29"),
+        "{}",
+        at(var("p.x").spans.start)
+    );
+    assert_eq!(snip(var("p.x").spans.fixed), "true");
+    let _ = std::fs::remove_dir_all(&dir);
+}

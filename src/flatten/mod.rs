@@ -1123,6 +1123,7 @@ impl<'a> Flattener<'a> {
                     || hidden
                 {
                     self.model.variables[v].binding = Some(e);
+                    self.model.variables[v].spans.binding = Some(b.expr.span);
                 } else {
                     let context = self.instances[inst].path.clone();
                     self.model.equations.push(flat::Equation::Equal {
@@ -1278,9 +1279,16 @@ impl<'a> Flattener<'a> {
                         )
                         .at(b.expr.span));
                     };
+                    let var = &mut self.model.variables[v];
                     match attr.as_str() {
-                        "unit" => self.model.variables[v].unit = Some(s),
-                        "displayUnit" => self.model.variables[v].display_unit = Some(s),
+                        "unit" => {
+                            var.unit = Some(s);
+                            var.spans.unit = Some(b.expr.span);
+                        }
+                        "displayUnit" => {
+                            var.display_unit = Some(s);
+                            var.spans.display_unit = Some(b.expr.span);
+                        }
                         _ => {}
                     }
                 }
@@ -1297,17 +1305,19 @@ impl<'a> Flattener<'a> {
                         .at(b.expr.span));
                     };
                     self.model.variables[v].fixed = Some(x);
+                    self.model.variables[v].spans.fixed = Some(b.expr.span);
                 }
                 "unbounded" => {}
                 _ => {
                     let e = self.translate_binding(b, b.expr.span)?;
                     self.check_assign_type(v, &e, b.expr.span)?;
                     let var = &mut self.model.variables[v];
+                    let span = Some(b.expr.span);
                     match attr.as_str() {
-                        "start" => var.start = Some(e),
-                        "min" => var.min = Some(e),
-                        "max" => var.max = Some(e),
-                        "nominal" => var.nominal = Some(e),
+                        "start" => (var.start, var.spans.start) = (Some(e), span),
+                        "min" => (var.min, var.spans.min) = (Some(e), span),
+                        "max" => (var.max, var.spans.max) = (Some(e), span),
+                        "nominal" => (var.nominal, var.spans.nominal) = (Some(e), span),
                         _ => {}
                     }
                 }
