@@ -26,19 +26,11 @@ pub struct ModelRequest {
     pub ignore_env: bool,
 }
 
-/// The bundled component library folder: `OLEO_COMPONENTS`, else `components/` of the
-/// source tree the binary was built from, else next to the executable.
+/// The bundled component library folder (see `bundled::locate`: `OLEO_COMPONENTS`, the
+/// source tree of a development build, a folder beside the binary, else the embedded
+/// copy), or `None` if even the embedded copy cannot be written anywhere.
 pub fn bundled_components() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("OLEO_COMPONENTS") {
-        return Some(PathBuf::from(p));
-    }
-    let built = Path::new(env!("CARGO_MANIFEST_DIR")).join("components");
-    if built.is_dir() {
-        return Some(built);
-    }
-    let exe = std::env::current_exe().ok()?;
-    let beside = exe.parent()?.join("components");
-    beside.is_dir().then_some(beside)
+    crate::bundled::locate().ok().map(|l| l.path)
 }
 
 /// A loaded library with the chosen model (or the errors that prevented it).

@@ -6,6 +6,7 @@
 //! [`diagnostics::Diagnostic`]; only the CLI renders them.
 
 pub mod ast;
+pub mod bundled;
 pub mod control;
 pub mod diagnostics;
 pub mod driver;

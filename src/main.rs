@@ -22,12 +22,16 @@ use cli::ModelArgs;
 #[derive(Parser)]
 #[command(
     name = "oleo",
-    version,
-    about = "Equation-based modelling of landing-gear dynamics (a Modelica subset)"
+    about = "Equation-based modelling of landing-gear dynamics (a Modelica subset)",
+    disable_version_flag = true,
+    arg_required_else_help = true
 )]
 struct Cli {
+    /// Print the version and where the bundled component library is.
+    #[arg(short = 'V', long)]
+    version: bool,
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -80,7 +84,11 @@ fn run() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    match cli.command {
+    let Some(command) = cli.command else {
+        print_version();
+        return ExitCode::SUCCESS;
+    };
+    match command {
         Command::Check(args) => check(&args),
         Command::Flatten { model, out } => flatten(&model, out),
         Command::Simulate(args) => simulate(&args),
@@ -90,5 +98,21 @@ fn run() -> ExitCode {
         Command::Bode(args) => bode(&args),
         Command::Plot(args) => plot(&args),
         Command::Spectrum(args) => spectrum(&args),
+    }
+}
+
+/// `oleo --version`: the version, and the bundled library's folder and how it was found.
+fn print_version() {
+    println!("oleo {}", env!("CARGO_PKG_VERSION"));
+    match oleo::bundled::locate() {
+        Ok(l) => println!(
+            "bundled library: {} ({})",
+            l.path.display(),
+            l.origin.describe()
+        ),
+        Err(e) => println!(
+            "bundled library: not available: {e} ({} files embedded; set OLEO_COMPONENTS to a copy of components/)",
+            oleo::bundled::embedded_files()
+        ),
     }
 }

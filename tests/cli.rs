@@ -564,3 +564,62 @@ fn linearize_reports_modes_and_reduces_to_the_output_space() {
     assert_eq!(doc["states"], serde_json::json!(["psi", "omega"]));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// An installed binary (copied out of the source tree, as `cargo install` does) finds the
+/// bundled library through the copy embedded in it, says where in `--version`, and a
+/// model built from `Oleo` components checks; a moved checkout behaves the same.
+#[test]
+fn an_installed_binary_finds_the_bundled_library() {
+    let root = std::env::temp_dir().join(format!("oleo-install-{}", std::process::id()));
+    let bin_dir = root.join("bin");
+    let home = root.join("home");
+    std::fs::create_dir_all(&bin_dir).expect("temp folder");
+    let exe = bin_dir.join("oleo");
+    std::fs::copy(env!("CARGO_BIN_EXE_oleo"), &exe).expect("copy the binary");
+    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/ShimmyStringTyre.mo");
+    let user_model = root.join("Gear.mo");
+    std::fs::copy(&model, &user_model).expect("copy a model");
+    let run = |args: &[&str]| {
+        Command::new(&exe)
+            .args(args)
+            .current_dir(&root)
+            .env("HOME", &home)
+            .env_remove("XDG_CACHE_HOME")
+            .env_remove("OLEO_COMPONENTS")
+            .env_remove("OLEO_PATH")
+            .env("NO_COLOR", "1")
+            .output()
+            .expect("the copied binary runs")
+    };
+    let o = run(&["--version"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{err}");
+    assert!(
+        out.starts_with(&format!("oleo {}", env!("CARGO_PKG_VERSION"))),
+        "{out}"
+    );
+    assert!(out.contains("embedded in the binary"), "{out}");
+    assert!(
+        out.contains(&home.join(".cache/oleo").display().to_string()),
+        "{out}"
+    );
+    let o = run(&["check", "Gear.mo"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{err}");
+    assert!(out.contains("balanced"), "{out}");
+    // A second run reuses the extracted copy.
+    let o = run(&["check", "Gear.mo"]);
+    assert_eq!(o.status.code(), Some(0));
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// A development build run from its own tree uses that tree's `components/`.
+#[test]
+fn a_development_build_uses_its_source_tree() {
+    let o = oleo(&["--version"]);
+    let (out, _) = text(&o);
+    assert_eq!(o.status.code(), Some(0));
+    let tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("components");
+    assert!(out.contains(&tree.display().to_string()), "{out}");
+    assert!(out.contains("source tree"), "{out}");
+}
