@@ -17,6 +17,7 @@ pub mod flatten;
 pub mod library;
 pub mod linearize;
 pub mod output;
+pub mod sampling;
 pub mod solve;
 pub mod structure;
 pub mod sweep;

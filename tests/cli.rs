@@ -480,10 +480,22 @@ fn bode_of_the_pid_block_matches_its_transfer_function() {
         "50",
         "--out",
         csv.to_str().unwrap(),
+        "--plot",
+        dir.join("bode.svg").to_str().unwrap(),
     ]);
     let (out, err) = text(&o);
     assert_eq!(o.status.code(), Some(0), "{err}");
     assert!(out.contains("phase margin"), "{out}");
+    // One figure, magnitude above phase on a shared log axis; no second file.
+    let svg = std::fs::read_to_string(dir.join("bode.svg")).expect("bode.svg");
+    let mag = svg.find("magnitude [dB]").expect("a magnitude panel");
+    let phase = svg.find("phase [deg]").expect("a phase panel");
+    assert!(mag < phase, "magnitude is drawn first (the upper panel)");
+    assert!(
+        svg.contains("omega [rad/s]"),
+        "the shared x axis is labelled"
+    );
+    assert!(!dir.join("bode_phase.svg").exists());
     let body = std::fs::read_to_string(&csv).unwrap();
     let mut lines = body.lines();
     assert_eq!(lines.next(), Some("omega_rad_s,magnitude_db,phase_deg"));
@@ -622,4 +634,53 @@ fn a_development_build_uses_its_source_tree() {
     let tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("components");
     assert!(out.contains(&tree.display().to_string()), "{out}");
     assert!(out.contains("source tree"), "{out}");
+}
+
+/// Without `--interval` or `experiment(Interval)`, the output grid resolves the fastest
+/// oscillatory mode at the start: 50 Hz over 1 s needs 1/(50*20) = 1 ms (1001 rows), where
+/// (stop - start)/500 gives 2 ms (10 rows a period). `--plot` without `--vars` draws the
+/// states and says so.
+#[test]
+fn default_interval_resolves_the_fastest_mode_and_plot_shows_the_states() {
+    let dir = std::env::temp_dir().join(format!("oleo-interval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let csv = dir.join("osc.csv");
+    let svg = dir.join("osc.svg");
+    let o = oleo(&[
+        "simulate",
+        "tests/models/Oscillator50Hz.mo",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{err}");
+    assert!(err.contains("output interval 0.001 s"), "{err}");
+    assert!(err.contains("50.0000 Hz"), "{err}");
+    assert!(err.contains("plot: the 2 state(s) (x, v)"), "{err}");
+    let rows = std::fs::read_to_string(&csv).expect("csv");
+    assert_eq!(rows.lines().count(), 1 + 1001, "header + 1001 rows");
+    let plot = std::fs::read_to_string(&svg).expect("svg");
+    assert!(
+        plot.contains(">\nx, v\n<"),
+        "the y axis names the states x and v"
+    );
+    assert!(!plot.contains(">\ne\n<"), "the non-state e is not plotted");
+    // An explicit interval wins, without the note.
+    let o = oleo(&[
+        "simulate",
+        "tests/models/Oscillator50Hz.mo",
+        "--out",
+        csv.to_str().unwrap(),
+        "--interval",
+        "0.01",
+    ]);
+    let (_, err) = text(&o);
+    assert!(!err.contains("output interval"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(&csv).expect("csv").lines().count(),
+        1 + 101
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

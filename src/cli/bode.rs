@@ -92,37 +92,31 @@ pub fn bode(args: &BodeArgs) -> ExitCode {
         Err(e) => eprintln!("warning: margins: {e}"),
     }
     if let Some(plot) = &args.plot {
-        use oleo::output::{plot_xy, CurveStyle, XyCurve};
-        let stem = plot
-            .file_stem()
-            .map(|s| s.to_string_lossy().to_string())
-            .unwrap_or_default();
-        let ext = plot
-            .extension()
-            .map(|s| s.to_string_lossy().to_string())
-            .unwrap_or_else(|| "svg".into());
-        let lw: Vec<f64> = resp.omega_rad_s.iter().map(|w| w.log10()).collect();
+        use oleo::output::{plot_panels, CurveStyle, XAxis, XyCurve, XyPanel};
         let title = format!("{} -> {}", ss.inputs[input], ss.outputs[output]);
-        let mag = XyCurve {
-            name: "magnitude".into(),
-            x: lw.clone(),
-            y: resp.magnitude_db.clone(),
+        let curve = |name: &str, y: &[f64]| XyCurve {
+            name: name.into(),
+            x: resp.omega_rad_s.clone(),
+            y: y.to_vec(),
             style: CurveStyle::Line,
         };
-        let ph = XyCurve {
-            name: "phase".into(),
-            x: lw,
-            y: resp.phase_deg.clone(),
-            style: CurveStyle::Line,
+        let panels = [
+            XyPanel {
+                y_label: "magnitude [dB]".into(),
+                curves: vec![curve("magnitude", &resp.magnitude_db)],
+            },
+            XyPanel {
+                y_label: "phase [deg]".into(),
+                curves: vec![curve("phase", &resp.phase_deg)],
+            },
+        ];
+        let axis = XAxis {
+            label: "omega [rad/s]".into(),
+            log: true,
+            range: None,
         };
-        let phase_path = plot.with_file_name(format!("{stem}_phase.{ext}"));
-        for (path, curve, label) in [
-            (plot.clone(), mag, "magnitude [dB]"),
-            (phase_path, ph, "phase [deg]"),
-        ] {
-            if let Err(e) = plot_xy(&path, &title, "log10(omega [rad/s])", label, &[curve]) {
-                return report(&oleo::diagnostics::SourceMap::new(), &[e.into()]);
-            }
+        if let Err(e) = plot_panels(plot, &title, &axis, &panels) {
+            return report(&oleo::diagnostics::SourceMap::new(), &[e.into()]);
         }
     }
     ExitCode::SUCCESS

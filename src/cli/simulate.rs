@@ -6,7 +6,9 @@ use std::process::ExitCode;
 use clap::Args;
 
 use oleo::diagnostics::Diagnostic;
+use oleo::flat::FlatModel;
 use oleo::flatten::check_balance;
+use oleo::solve::simulate::{SimOptions, Simulation};
 
 use super::{flatten_model, print_timings, report, request, warn, ModelArgs};
 
@@ -124,6 +126,9 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         Ok(s) => s,
         Err(errs) => return report(&lib.sources, &errs),
     };
+    if args.interval.is_none() && flat.experiment.interval.is_none() {
+        opts.interval = default_interval(&mut sim, &opts, args.quiet);
+    }
     let progress = oleo::output::Progress::new(opts.start, opts.stop, args.quiet);
     let mut sink = CsvSink {
         path: args.out.clone(),
@@ -151,6 +156,12 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
                     "note: {n} rows up to the failure were written to {}",
                     args.out.display()
                 );
+                if let (Some(plot), true) = (&args.plot, n > 1) {
+                    // The plot of what was computed is as useful as the rows.
+                    if plot_results(args, &flat, &sim, &sink, plot).is_ok() {
+                        eprintln!("note: their plot is in {}", plot.display());
+                    }
+                }
             }
             return code;
         }
@@ -163,22 +174,8 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         eprintln!("note: {n}");
     }
     if let Some(plot) = &args.plot {
-        let units: Vec<Option<String>> = sink
-            .names
-            .iter()
-            .map(|n| flat.var_id(n).and_then(|v| flat.variables[v].unit.clone()))
-            .collect();
-        let series: Vec<(String, Vec<f64>, Option<String>)> = sink
-            .names
-            .iter()
-            .cloned()
-            .zip(sink.columns.iter().cloned())
-            .zip(units)
-            .map(|((n, c), u)| (n, c, u))
-            .take(16)
-            .collect();
-        if let Err(e) = oleo::output::plot_time_series(plot, &flat.name, &sink.time, &series) {
-            return report(&lib.sources, &[e.into()]);
+        if let Err(d) = plot_results(args, &flat, &sim, &sink, plot) {
+            return report(&lib.sources, &[d]);
         }
     }
     if args.timings {
@@ -209,4 +206,98 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         );
     }
     ExitCode::SUCCESS
+}
+
+/// States plotted by default, at most (more need `--vars`).
+const DEFAULT_PLOT_STATES: usize = 16;
+
+/// `--plot`: the `--vars` columns, or without `--vars` the states (said on stderr, with
+/// how many there are when not all fit).
+fn plot_results(
+    args: &SimulateArgs,
+    flat: &FlatModel,
+    sim: &Simulation,
+    sink: &CsvSink,
+    plot: &std::path::Path,
+) -> Result<(), Diagnostic> {
+    let column = |name: &str| sink.names.iter().position(|n| n == name);
+    let chosen: Vec<usize> = if args.vars.is_empty() {
+        let states: Vec<usize> = sim
+            .dae
+            .y
+            .iter()
+            .filter(|e| e.differential)
+            .filter_map(|e| column(&e.name))
+            .collect();
+        if states.is_empty() {
+            // No states (an algebraic or discrete model): every column, as many as fit.
+            eprintln!("plot: the model has no states; plotting its variables (choose with --vars)");
+            (0..sink.names.len()).take(DEFAULT_PLOT_STATES).collect()
+        } else {
+            let shown = states.len().min(DEFAULT_PLOT_STATES);
+            let names: Vec<&str> = states[..shown]
+                .iter()
+                .map(|&i| sink.names[i].as_str())
+                .collect();
+            if shown < states.len() {
+                eprintln!(
+                    "plot: the first {shown} of the {} states ({}, ...); choose others with --vars",
+                    states.len(),
+                    names.join(", ")
+                );
+            } else {
+                eprintln!(
+                    "plot: the {shown} state(s) ({}); choose other variables with --vars",
+                    names.join(", ")
+                );
+            }
+            states[..shown].to_vec()
+        }
+    } else {
+        (0..sink.names.len()).collect()
+    };
+    let series: Vec<(String, Vec<f64>, Option<String>)> = chosen
+        .iter()
+        .map(|&i| {
+            let name = sink.names[i].clone();
+            let unit = flat
+                .var_id(&name)
+                .and_then(|v| flat.variables[v].unit.clone());
+            (name, sink.columns[i].clone(), unit)
+        })
+        .collect();
+    oleo::output::plot_time_series(plot, &flat.name, &sink.time, &series).map_err(Into::into)
+}
+
+/// The default output interval (no `--interval`, no `experiment(Interval)`): fine enough
+/// for the fastest oscillatory mode at the start (see `oleo::sampling`), said on stderr
+/// when it is finer than (stop - start)/500.
+fn default_interval(sim: &mut Simulation, opts: &SimOptions, quiet: bool) -> f64 {
+    use oleo::sampling::{Choice, POINTS_PER_PERIOD};
+    let (dt, choice) = oleo::sampling::default_interval(sim, opts.start, opts.stop);
+    match choice {
+        Choice::Mode {
+            frequency_hz,
+            capped,
+        } if !quiet => {
+            let per = 1.0 / (frequency_hz * dt);
+            eprintln!(
+                "note: output interval {} s: {per:.0} rows a period of the fastest oscillatory mode at the start ({frequency_hz:.4} Hz){}; set --interval to choose",
+                oleo::output::format_f64(dt),
+                if capped {
+                    format!(", fewer than {POINTS_PER_PERIOD} because the run would need more than {} rows", oleo::sampling::MAX_ROWS)
+                } else {
+                    String::new()
+                }
+            );
+        }
+        Choice::NotAnalysed { reason } if !quiet => {
+            eprintln!(
+                "note: output interval (stop - start)/500 = {} s, not checked against the model's modes: {reason}; set --interval to choose",
+                oleo::output::format_f64(dt)
+            );
+        }
+        _ => {}
+    }
+    dt
 }

@@ -24,6 +24,10 @@ const WIDTH: u32 = 1000;
 const PANEL_HEIGHT: u32 = 300;
 const MIN_HEIGHT: u32 = 600;
 const TITLE_HEIGHT: u32 = 40;
+/// SVG figures are drawn this many times larger than their displayed size and scaled back
+/// by the `viewBox`: plotters' backends work in whole pixels, so coordinates keep a tenth
+/// of a pixel. PNGs are drawn at their own size.
+const SVG_SCALE: u32 = 10;
 
 /// Pixel sizes of the text (the PNG glyph tables hold exactly these).
 const TITLE_PX: f64 = 20.0;
@@ -216,7 +220,7 @@ pub fn plot_time_series(
     if let Some(last) = panels.last_mut() {
         last.x_label = "time [s]".to_string();
     }
-    render_to(path, format, &Figure { title, panels })
+    render_to(path, format, &Figure::new(title, panels))
 }
 
 /// Plot curves y(x) on one panel with the same styling as [`plot_time_series`]; the axis
@@ -320,7 +324,7 @@ pub fn plot_panels(
             colors: colors[k].clone(),
         })
         .collect();
-    render_to(path, format, &Figure { title, panels })
+    render_to(path, format, &Figure::new(title, panels))
 }
 
 /// The limits [`plot_panels`] enforces, as errors naming the plot file.
@@ -414,6 +418,7 @@ pub fn plot_table(
     plot_time_series(path, title, time, &series)
 }
 
+#[derive(Clone)]
 struct Curve<'a> {
     name: &'a str,
     x: &'a [f64],
@@ -421,6 +426,7 @@ struct Curve<'a> {
     style: CurveStyle,
 }
 
+#[derive(Clone)]
 struct Panel<'a> {
     /// Empty: no x label on this panel (stacked panels label only the bottom one).
     x_label: String,
@@ -440,11 +446,25 @@ struct Panel<'a> {
 struct Figure<'a> {
     title: &'a str,
     panels: Vec<Panel<'a>>,
+    /// Drawing units per displayed pixel (see [`SVG_SCALE`]).
+    scale: u32,
 }
 
-impl Figure<'_> {
+impl<'a> Figure<'a> {
+    fn new(title: &'a str, panels: Vec<Panel<'a>>) -> Figure<'a> {
+        Figure {
+            title,
+            panels,
+            scale: 1,
+        }
+    }
+
+    /// The size drawn on, in drawing units.
     fn size(&self) -> (u32, u32) {
-        (WIDTH, Figure::height(self.panels.len()))
+        (
+            WIDTH * self.scale,
+            Figure::height(self.panels.len()) * self.scale,
+        )
     }
 
     fn height(panels: usize) -> u32 {
@@ -455,17 +475,30 @@ impl Figure<'_> {
 fn render_to(path: &Path, format: PlotFormat, fig: &Figure) -> Result<(), OutputError> {
     let size = fig.size();
     let mut svg = String::new();
-    draw_guarded(
-        path,
-        SVGBackend::with_string(&mut svg, size).into_drawing_area(),
-        fig,
-        &BLACK.to_rgba(),
-    )?;
     match format {
         PlotFormat::Svg => {
+            let big = Figure {
+                title: fig.title,
+                panels: fig.panels.clone(),
+                scale: SVG_SCALE,
+            };
+            draw_guarded(
+                path,
+                SVGBackend::with_string(&mut svg, big.size()).into_drawing_area(),
+                &big,
+                &BLACK.to_rgba(),
+            )?;
+            let svg = displayed_size(&svg, size);
             std::fs::write(path, svg).map_err(|e| OutputError::io(path, "cannot write", e))
         }
         PlotFormat::Png => {
+            // The text is drawn from the SVG's text items, at the PNG's own size.
+            draw_guarded(
+                path,
+                SVGBackend::with_string(&mut svg, size).into_drawing_area(),
+                fig,
+                &BLACK.to_rgba(),
+            )?;
             let (w, h) = size;
             let mut buf = vec![255u8; (w * h * 3) as usize];
             draw_guarded(
@@ -505,6 +538,19 @@ fn draw_guarded<DB: DrawingBackend>(
     }
 }
 
+/// The SVG's root element sized for display (`width`, `height`) while its `viewBox` keeps
+/// the drawing units.
+fn displayed_size(svg: &str, (w, h): (u32, u32)) -> String {
+    let Some(end) = svg.find('>') else {
+        return svg.to_string();
+    };
+    let (head, rest) = svg.split_at(end);
+    let Some(view) = head.find("viewBox=") else {
+        return svg.to_string();
+    };
+    format!("<svg width=\"{w}\" height=\"{h}\" {}{rest}", &head[view..])
+}
+
 fn font(px: f64, color: &RGBAColor) -> TextStyle<'static> {
     // plotters-svg writes `font-size = size / 1.24`; ask for the size that comes out as px.
     ("sans-serif", px * 1.24).into_font().color(color)
@@ -520,13 +566,44 @@ fn draw<DB: DrawingBackend>(
     let body = if fig.title.is_empty() {
         root.clone()
     } else {
-        root.titled(fig.title, font(TITLE_PX, tc)).map_err(e)?
+        root.titled(fig.title, font(TITLE_PX * fig.scale as f64, tc))
+            .map_err(e)?
     };
     let areas = body.split_evenly((fig.panels.len(), 1));
+    // Stacked panels share their x axis: one y label area, the widest, lines them up.
+    let y_area = fig
+        .panels
+        .iter()
+        .zip(&areas)
+        .map(|(p, a)| y_label_area(p, a.dim_in_pixel().1 / fig.scale))
+        .max()
+        .unwrap_or(0);
     for (panel, area) in fig.panels.iter().zip(&areas) {
-        draw_panel(area, panel, tc)?;
+        draw_panel(area, panel, tc, fig.scale, y_area)?;
     }
     Ok(())
+}
+
+/// Ticks on a panel's y axis: fewer on short panels.
+fn y_tick_count(height_px: u32) -> usize {
+    if height_px < 400 {
+        6
+    } else {
+        8
+    }
+}
+
+/// Width [displayed px] of a panel's y tick labels and axis label.
+fn y_label_area(panel: &Panel, height_px: u32) -> u32 {
+    let (y0, y1) = range(panel.curves.iter().flat_map(visible_y), true, true);
+    let ticks = RangedCoordf64::from(y0..y1).key_points(y_tick_count(height_px));
+    let fmt = TickFormat::new(&ticks);
+    let chars = ticks
+        .iter()
+        .map(|v| fmt.format(*v).chars().count())
+        .max()
+        .unwrap_or(4);
+    (0.64 * TICK_PX * chars as f64 + 1.3 * LABEL_PX + 24.0).ceil() as u32
 }
 
 /// Ticks asked of the x axis (and of y on small panels / large ones).
@@ -536,21 +613,37 @@ fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
     tc: &RGBAColor,
+    scale: u32,
+    y_area: u32,
 ) -> Result<(), String> {
     let (x0, x1) = x_limits(panel);
     let (y0, y1) = range(panel.curves.iter().flat_map(visible_y), true, true);
     if panel.log_x {
         let ticks = log_ticks(x0, x1);
         let coord = (x0..x1).log_scale().with_key_points(ticks);
-        draw_chart(area, panel, tc, coord, (x0, x1), (y0, y1), &|v| {
-            log_tick_label(*v)
-        })
+        draw_chart(
+            area,
+            panel,
+            tc,
+            (scale, y_area),
+            coord,
+            (x0, x1),
+            (y0, y1),
+            &|v| log_tick_label(*v),
+        )
     } else {
         let x_fmt = TickFormat::new(&RangedCoordf64::from(x0..x1).key_points(X_TICKS));
         let coord = RangedCoordf64::from(x0..x1);
-        draw_chart(area, panel, tc, coord, (x0, x1), (y0, y1), &|v| {
-            x_fmt.format(*v)
-        })
+        draw_chart(
+            area,
+            panel,
+            tc,
+            (scale, y_area),
+            coord,
+            (x0, x1),
+            (y0, y1),
+            &|v| x_fmt.format(*v),
+        )
     }
 }
 
@@ -581,6 +674,7 @@ fn draw_chart<DB: DrawingBackend, X>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
     tc: &RGBAColor,
+    (scale, y_area): (u32, u32),
     coord: X,
     (x0, x1): (f64, f64),
     (y0, y1): (f64, f64),
@@ -590,24 +684,20 @@ where
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    let y_ticks = if area.dim_in_pixel().1 < 400 { 6 } else { 8 };
+    // Lengths below are in displayed pixels; `k` turns them into drawing units.
+    let sk = scale as i32;
+    let kf = scale as f64;
+    let y_ticks = y_tick_count(area.dim_in_pixel().1 / scale);
     let y_fmt = TickFormat::new(&RangedCoordf64::from(y0..y1).key_points(y_ticks));
-    let y_tick_chars = RangedCoordf64::from(y0..y1)
-        .key_points(y_ticks)
-        .iter()
-        .map(|v| y_fmt.format(*v).chars().count())
-        .max()
-        .unwrap_or(4);
-    let y_area = (0.64 * TICK_PX * y_tick_chars as f64 + 1.3 * LABEL_PX + 24.0).ceil() as u32;
     let x_area = if panel.x_label.is_empty() { 30 } else { 52 };
 
     let mut chart = ChartBuilder::on(area)
-        .margin_top(12)
-        .margin_right(24)
-        .margin_left(8)
-        .margin_bottom(4)
-        .x_label_area_size(x_area)
-        .y_label_area_size(y_area)
+        .margin_top(12 * sk)
+        .margin_right(24 * sk)
+        .margin_left(8 * sk)
+        .margin_bottom(4 * sk)
+        .x_label_area_size(x_area * scale)
+        .y_label_area_size(y_area * scale)
         .build_cartesian_2d(coord, y0..y1)
         .map_err(e)?;
     let yf = |v: &f64| y_fmt.format(*v);
@@ -616,11 +706,12 @@ where
         .y_labels(y_ticks)
         .x_label_formatter(x_label)
         .y_label_formatter(&yf)
-        .label_style(font(TICK_PX, tc))
-        .axis_desc_style(font(LABEL_PX, tc))
-        .bold_line_style(RGBColor(0xdd, 0xdd, 0xdd))
+        .label_style(font(TICK_PX * kf, tc))
+        .axis_desc_style(font(LABEL_PX * kf, tc))
+        .bold_line_style(RGBColor(0xdd, 0xdd, 0xdd).stroke_width(scale))
         .light_line_style(TRANSPARENT)
-        .axis_style(RGBColor(0x40, 0x40, 0x40))
+        .axis_style(RGBColor(0x40, 0x40, 0x40).stroke_width(scale))
+        .set_all_tick_mark_size(5 * sk)
         .y_desc(panel.y_label.as_str());
     if !panel.x_label.is_empty() {
         mesh.x_desc(panel.x_label.as_str());
@@ -632,23 +723,31 @@ where
     let (u0, u1) = (to_u(x0), to_u(x1));
     for (k, c) in panel.curves.iter().enumerate() {
         let color = PALETTE[panel.colors.get(k).copied().unwrap_or(k) % PALETTE.len()];
-        let line = color.stroke_width(2);
+        let line = color.stroke_width(2 * scale);
         let mut labelled = false;
         let name = legend_text(c.name);
         let label = |anno: &mut SeriesAnno<'_, DB>, style: CurveStyle| {
             let anno = anno.label(name.as_str());
             match style {
                 CurveStyle::Points => {
-                    anno.legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                    anno.legend(move |(x, y)| {
+                        Circle::new((x + 10 * sk, y), 4 * sk, color.filled())
+                    });
                 }
                 CurveStyle::Crosses => {
-                    anno.legend(move |(x, y)| Cross::new((x + 10, y), 5, color.stroke_width(2)));
+                    anno.legend(move |(x, y)| {
+                        Cross::new((x + 10 * sk, y), 5 * sk, color.stroke_width(2 * scale))
+                    });
                 }
                 CurveStyle::Rings => {
-                    anno.legend(move |(x, y)| Circle::new((x + 10, y), 5, color.stroke_width(2)));
+                    anno.legend(move |(x, y)| {
+                        Circle::new((x + 10 * sk, y), 5 * sk, color.stroke_width(2 * scale))
+                    });
                 }
                 _ => {
-                    anno.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], line));
+                    anno.legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20 * sk, y)], line)
+                    });
                 }
             }
         };
@@ -674,13 +773,13 @@ where
                     .map(|(&x, &y)| (x, y));
             let anno = match c.style {
                 CurveStyle::Crosses => chart
-                    .draw_series(pts.map(|p| Cross::new(p, 5, color.stroke_width(2))))
+                    .draw_series(pts.map(|p| Cross::new(p, 5 * sk, color.stroke_width(2 * scale))))
                     .map_err(e)?,
                 CurveStyle::Rings => chart
-                    .draw_series(pts.map(|p| Circle::new(p, 5, color.stroke_width(2))))
+                    .draw_series(pts.map(|p| Circle::new(p, 5 * sk, color.stroke_width(2 * scale))))
                     .map_err(e)?,
                 _ => chart
-                    .draw_series(pts.map(|p| Circle::new(p, 3, color.filled())))
+                    .draw_series(pts.map(|p| Circle::new(p, 3 * sk, color.filled())))
                     .map_err(e)?,
             };
             if !labelled {
@@ -699,12 +798,12 @@ where
 
     chart
         .configure_series_labels()
-        .position(legend_corner(panel, &to_u, (u0, u1), (y0, y1), plot_px))
-        .margin(8)
-        .legend_area_size(28)
-        .border_style(RGBColor(0xaa, 0xaa, 0xaa))
+        .position(legend_corner(panel, &to_u, (u0, u1), (y0, y1), plot_px, kf))
+        .margin(8 * scale)
+        .legend_area_size(28 * scale)
+        .border_style(RGBColor(0xaa, 0xaa, 0xaa).stroke_width(scale))
         .background_style(WHITE.mix(0.9))
-        .label_font(font(LEGEND_PX, tc))
+        .label_font(font(LEGEND_PX * kf, tc))
         .draw()
         .map_err(e)?;
     Ok(())
@@ -846,6 +945,7 @@ fn legend_corner(
     (x0, x1): (f64, f64),
     (y0, y1): (f64, f64),
     (pw, ph): (u32, u32),
+    scale: f64,
 ) -> SeriesLabelPosition {
     let longest = panel
         .curves
@@ -853,8 +953,9 @@ fn legend_corner(
         .map(|c| text::text_width(c.name, LEGEND_PX))
         .max()
         .unwrap_or(0) as f64;
-    let bw = ((longest + 50.0) / pw.max(1) as f64).min(1.0);
-    let bh = ((panel.curves.len() as f64 * (LEGEND_PX + 8.0) + 20.0) / ph.max(1) as f64).min(1.0);
+    let bw = (scale * (longest + 50.0) / pw.max(1) as f64).min(1.0);
+    let bh = (scale * (panel.curves.len() as f64 * (LEGEND_PX + 8.0) + 20.0) / ph.max(1) as f64)
+        .min(1.0);
     let corners = [
         (SeriesLabelPosition::UpperRight, 1.0 - bw, 1.0 - bh),
         (SeriesLabelPosition::UpperLeft, 0.0, 1.0 - bh),
@@ -949,6 +1050,73 @@ mod tests {
         // Rounding noise from the tick generator does not show.
         let f = TickFormat::new(&[0.1, 0.2, 0.30000000000000004]);
         assert_eq!(f.format(0.30000000000000004), "0.3");
+    }
+
+    /// A straight line drawn in an SVG stays straight to about a tenth of a pixel: the
+    /// drawing units are 1/SVG_SCALE pixel, and the root element shows the figure at its
+    /// displayed size.
+    #[test]
+    fn svg_coordinates_keep_sub_pixel_precision() {
+        let dir = std::env::temp_dir().join(format!("oleo-plot-subpixel-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("line.svg");
+        let x: Vec<f64> = (0..=200).map(|i| i as f64 / 200.0).collect();
+        let y: Vec<f64> = x.iter().map(|v| 0.37 * v).collect();
+        let curve = XyCurve {
+            name: "line".into(),
+            x,
+            y,
+            style: CurveStyle::Line,
+        };
+        plot_xy(&path, "", "x", "y", &[curve]).expect("plots");
+        let svg = std::fs::read_to_string(&path).expect("written");
+        let _ = std::fs::remove_dir_all(&dir);
+        let (w, h) = (WIDTH, MIN_HEIGHT);
+        assert!(
+            svg.starts_with(&format!(
+                "<svg width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {} {}\"",
+                w * SVG_SCALE,
+                h * SVG_SCALE
+            )),
+            "{}",
+            &svg[..120]
+        );
+        // The data line: the polyline in the curve's colour with the most points.
+        let colour = format!(
+            "stroke=\"#{:02X}{:02X}{:02X}\"",
+            PALETTE[0].0, PALETTE[0].1, PALETTE[0].2
+        );
+        let points: Vec<(f64, f64)> = svg
+            .lines()
+            .filter(|l| l.starts_with("<polyline") && l.contains(&colour))
+            .filter_map(|l| {
+                l.split("points=\"")
+                    .nth(1)?
+                    .split('"')
+                    .next()
+                    .map(str::to_string)
+            })
+            .max_by_key(|p| p.len())
+            .expect("a data polyline")
+            .split_whitespace()
+            .filter_map(|p| {
+                let (a, b) = p.split_once(',')?;
+                Some((a.parse().ok()?, b.parse().ok()?))
+            })
+            .collect();
+        assert!(points.len() > 100, "{} points", points.len());
+        let (a, b) = (points[0], points[points.len() - 1]);
+        let worst = points
+            .iter()
+            .map(|p| {
+                let t = (p.0 - a.0) / (b.0 - a.0);
+                (p.1 - (a.1 + t * (b.1 - a.1))).abs()
+            })
+            .fold(0.0f64, f64::max)
+            / SVG_SCALE as f64;
+        // Rounding x and y to drawing units puts a point off the line by at most about one
+        // unit (0.1 px); whole pixels would give up to a pixel.
+        assert!(worst <= 0.15, "off the line by {worst} px");
     }
 
     #[test]
