@@ -684,3 +684,76 @@ fn default_interval_resolves_the_fastest_mode_and_plot_shows_the_states() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The README's first-model walkthrough works as written: its model (taken from the
+/// README itself) checks with the stated counts, and the eigenvalues `linearize` prints
+/// are those of thesis eq. 2.13, derived by hand, for the same gear (the linear relaxation
+/// tyre with y = sigma alpha is eq. 2.7 linearised; c = -1e5 N.m/rad, k = -40 N.m.s/rad,
+/// V = 60 m/s, I_z = 1 kg.m2, Table 2.1 tyre data).
+#[test]
+fn the_readme_walkthrough_runs_as_written() {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .expect("README.md");
+    let start = readme
+        .find("```modelica\nmodel MyGear")
+        .expect("the walkthrough model")
+        + 12;
+    let end = start + readme[start..].find("```").expect("its end");
+    let dir = std::env::temp_dir().join(format!("oleo-walkthrough-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("MyGear.mo");
+    std::fs::write(&file, &readme[start..end]).expect("write the model");
+    let f = file.to_str().unwrap();
+    let o = oleo(&["check", f]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{err}");
+    assert!(out.contains("35 equations, 35 unknowns"), "{out}");
+    assert!(out.contains("3 states"), "{out}");
+    let json = dir.join("gear.json");
+    let o = oleo(&["linearize", f, "--out", json.to_str().unwrap()]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{err}");
+    // Eq. 2.13 in (psi, y, omega).
+    let (a, e, v, sigma, i_z, f_z) = (0.1, 0.1, 60.0, 0.3, 1.0, 9000.0);
+    let (c_fa, c_ma, c, k) = (20.0, -2.0, -1e5, -40.0);
+    let kappa = -0.15 * a * a * c_fa * f_z;
+    let rows = [
+        [0.0, 0.0, 1.0],
+        [v, -v / sigma, e - a],
+        [
+            c / i_z,
+            f_z * (c_ma - e * c_fa) / (sigma * i_z),
+            (k + kappa / v) / i_z,
+        ],
+    ];
+    let m = faer::Mat::from_fn(3, 3, |i, j| rows[i][j]);
+    let want: Vec<faer::c64> = m.eigenvalues().expect("eigenvalues");
+    let got: Vec<(f64, f64)> = out
+        .lines()
+        .filter(|l| l.contains(" Hz "))
+        .filter_map(|l| {
+            let mut w = l.split_whitespace();
+            let re = w.next()?.parse().ok()?;
+            let im = w.next()?.trim_end_matches('i').parse().ok()?;
+            Some((re, im))
+        })
+        .collect();
+    assert_eq!(got.len(), 3, "{out}");
+    for l in &want {
+        let close = got
+            .iter()
+            .any(|(re, im)| (re - l.re).abs() + (im - l.im).abs() < 1e-5 * l.norm().max(1.0));
+        assert!(close, "eigenvalue {l:?} of eq. 2.13 not in {got:?}");
+    }
+    // The numbers the README quotes.
+    let pair = want
+        .iter()
+        .find(|l| l.im > 0.0)
+        .expect("an oscillatory pair");
+    assert!(
+        readme.contains(&format!("{:.2} ± {:.0}j", pair.re, pair.im)),
+        "{pair:?}"
+    );
+    assert!(readme.contains(&format!("{:.1} Hz", pair.im / (2.0 * std::f64::consts::PI))));
+    let _ = std::fs::remove_dir_all(&dir);
+}

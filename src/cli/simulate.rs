@@ -22,7 +22,8 @@ pub struct SimulateArgs {
     /// Stop time [s] (default: the model's experiment annotation, else 1).
     #[arg(long)]
     stop: Option<f64>,
-    /// Output interval [s] (default: experiment annotation, else (stop - start)/500).
+    /// Output interval [s] (default: experiment annotation, else (stop - start)/500 or
+    /// finer: 20 rows a period of the fastest oscillatory mode at the start).
     #[arg(long)]
     interval: Option<f64>,
     /// Relative tolerance (default: experiment annotation, else 1e-6).
@@ -31,7 +32,8 @@ pub struct SimulateArgs {
     /// Variables to write: names or glob patterns, comma-separated (`gear.*,x[1]`).
     #[arg(long, value_delimiter = ',')]
     vars: Vec<String>,
-    /// Also plot the written variables (by extension: .svg or .png).
+    /// Also plot (by extension: .svg or .png) the --vars columns, or without --vars the
+    /// states.
     #[arg(long)]
     plot: Option<PathBuf>,
     /// Linear solver: dense, sparse (KLU) or auto.
