@@ -21,3 +21,4 @@ pub mod structure;
 pub mod sweep;
 pub mod syntax;
 pub mod timing;
+pub mod units;
