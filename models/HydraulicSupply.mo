@@ -17,14 +17,15 @@ package HydraulicSupply
   model SupplyUnit "Pump, relief valves, check valve, accumulator and tank, with ports P (pressure) and T (return)"
     import Oleo.Hydraulics;
     parameter Real displacement(unit = "m3") = 12e-6 "pump displacement per revolution";
-    parameter Real speed(unit = "rev/min") = 3750 "pump (engine gearbox) speed";
+    parameter Modelica.Units.SI.AngularVelocity speed(displayUnit = "rev/min") = 3750*Modelica.Constants.pi/30
+      "pump (engine gearbox) speed: 3750 rpm";
     parameter Real p_system(unit = "Pa") = 200e5 "cracking pressure of the system relief valve";
     parameter Real p_protect(unit = "Pa") = 240e5 "cracking pressure of the protecting relief valve";
     Hydraulics.Interfaces.Port P "pressure line to the consumers";
     Hydraulics.Interfaces.Port T "return line from the consumers";
     Hydraulics.Sources.Tank tank "reservoir (ambient pressure)";
     Hydraulics.Pumps.ConstantSpeedPump pump(D = displacement/(2*Modelica.Constants.pi),
-      w_nom = 2*Modelica.Constants.pi*speed/60, G_leak = 1.8e-12) "engine-driven pump (95 % volumetric efficiency at 206 bar)";
+      w_nom = speed, G_leak = 1.8e-12) "engine-driven pump (95 % volumetric efficiency at 206 bar)";
     Hydraulics.Vessels.Volume pumpLine(V = 0.2e-3) "pump outlet line";
     Hydraulics.Valves.ReliefValve reliefProtect(p_crack = p_protect, dp_open = 10e5, Q_nom = 60e-3/60)
       "protecting relief valve at the pump outlet";

@@ -16,7 +16,7 @@ package Modelica "A minimal stand-in for the parts of the Modelica Standard Libr
     final constant Real N_A(unit = "1/mol") = 6.02214076e23 "Avogadro constant";
     final constant Real mu_0(unit = "N/A2") = 1.25663706212e-6 "magnetic constant";
     final constant Real epsilon_0(unit = "F/m") = 8.8541878128e-12 "electric constant";
-    final constant Real T_zero(unit = "K") = -273.15 "absolute zero in degree Celsius";
+    final constant Real T_zero(unit = "degC") = -273.15 "absolute zero in degree Celsius";
   end Constants;
 
   package Units "SI units"
@@ -64,6 +64,64 @@ package Modelica "A minimal stand-in for the parts of the Modelica Standard Libr
     type Work = Real(final quantity = "Work", final unit = "J");
     type Temperature = Real(final quantity = "ThermodynamicTemperature", final unit = "K", min = 0);
     end SI;
+
+    package NonSI "Non SI-units (a subset of Modelica.Units.NonSI)"
+    type Temperature_degC = Real(final quantity = "ThermodynamicTemperature", final unit = "degC") "Absolute temperature in degree Celsius";
+    type Angle_deg = Real(final quantity = "Angle", final unit = "deg") "Angle in degree";
+    type AngularVelocity_rpm = Real(final quantity = "AngularVelocity", final unit = "rev/min") "Angular velocity in revolutions per minute";
+    type Pressure_bar = Real(final quantity = "Pressure", final unit = "bar") "Absolute pressure in bar";
+    end NonSI;
+
+    package Conversions "Conversions between SI and non-SI units (a subset of Modelica.Units.Conversions): the unit-clean way to write a value given in rpm, deg, degC or bar"
+    function from_rpm "Convert from revolutions per minute to radian per second"
+      input NonSI.AngularVelocity_rpm rpm "Value in revolutions per minute";
+      output SI.AngularVelocity rs "Value in radian per second";
+    algorithm
+      rs := (Modelica.Constants.pi/30)*rpm;
+    end from_rpm;
+    function to_rpm "Convert from radian per second to revolutions per minute"
+      input SI.AngularVelocity rs "Value in radian per second";
+      output NonSI.AngularVelocity_rpm rpm "Value in revolutions per minute";
+    algorithm
+      rpm := (30/Modelica.Constants.pi)*rs;
+    end to_rpm;
+    function from_deg "Convert from degree to radian"
+      input NonSI.Angle_deg degree "Value in degree";
+      output SI.Angle radian "Value in radian";
+    algorithm
+      radian := (Modelica.Constants.pi/180.0)*degree;
+    end from_deg;
+    function to_deg "Convert from radian to degree"
+      input SI.Angle radian "Value in radian";
+      output NonSI.Angle_deg degree "Value in degree";
+    algorithm
+      degree := (180.0/Modelica.Constants.pi)*radian;
+    end to_deg;
+    function from_degC "Convert from degree Celsius to kelvin"
+      input NonSI.Temperature_degC Celsius "Value in degree Celsius";
+      output SI.Temperature Kelvin "Value in kelvin";
+    algorithm
+      Kelvin := Celsius - Modelica.Constants.T_zero;
+    end from_degC;
+    function to_degC "Convert from kelvin to degree Celsius"
+      input SI.Temperature Kelvin "Value in kelvin";
+      output NonSI.Temperature_degC Celsius "Value in degree Celsius";
+    algorithm
+      Celsius := Kelvin + Modelica.Constants.T_zero;
+    end to_degC;
+    function from_bar "Convert from bar to Pascal"
+      input NonSI.Pressure_bar bar "Value in bar";
+      output SI.Pressure Pascal "Value in Pascal";
+    algorithm
+      Pascal := 1e5*bar;
+    end from_bar;
+    function to_bar "Convert from Pascal to bar"
+      input SI.Pressure Pascal "Value in Pascal";
+      output NonSI.Pressure_bar bar "Value in bar";
+    algorithm
+      bar := Pascal/1e5;
+    end to_bar;
+    end Conversions;
   end Units;
 
   package SIunits "The same types under their MSL 3.x name"
