@@ -35,6 +35,7 @@ fn bench(c: &mut Criterion) {
         libs: Vec::new(),
         params: Vec::new(),
         ignore_env: true,
+        units: oleo::units::UnitCheck::Off,
     };
     let (_, flat) = flatten_request(&req);
     let Ok(flat) = flat else {

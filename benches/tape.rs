@@ -23,6 +23,7 @@ fn somieski() -> (System, hand::Layout10) {
         libs: Vec::new(),
         params: Vec::new(),
         ignore_env: true,
+        units: oleo::units::UnitCheck::Off,
     };
     let (_, flat) = flatten_request(&req);
     let Ok(flat) = flat else {

@@ -11,6 +11,7 @@ use crate::flat::FlatModel;
 use crate::flatten::{self, Override};
 use crate::library::{ClassId, Library};
 use crate::syntax;
+use crate::units::{check_units, UnitCheck};
 
 /// What to load and flatten.
 #[derive(Debug, Clone, Default)]
@@ -24,6 +25,9 @@ pub struct ModelRequest {
     pub params: Vec<String>,
     /// Do not read `OLEO_PATH` (tests use this for reproducibility).
     pub ignore_env: bool,
+    /// Check the flat model's units (`--units`): warnings in `FlatModel.warnings`, or
+    /// errors that fail the request with `Strict`.
+    pub units: UnitCheck,
 }
 
 /// The bundled component library folder: `OLEO_COMPONENTS`, else `components/` of the
@@ -114,9 +118,18 @@ pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Di
     };
     let start = crate::timing::record("parse", start);
     let flat = flatten::flatten(&mut lib, model, &overrides);
-    crate::timing::record("flatten", start);
+    let start = crate::timing::record("flatten", start);
     let flat = match flat {
-        Ok(f) if lib.load_errors.is_empty() => Ok(f),
+        Ok(mut f) if lib.load_errors.is_empty() => {
+            let found = check_units(&f, req.units);
+            crate::timing::record("units", start);
+            if found.iter().any(|d| !d.is_warning()) {
+                Err(found)
+            } else {
+                f.warnings.extend(found);
+                Ok(f)
+            }
+        }
         Ok(_) => Err(std::mem::take(&mut lib.load_errors)),
         Err(mut e) => {
             // Parse errors in library files explain many lookup failures: show them first.

@@ -59,6 +59,27 @@ pub struct ModelArgs {
     /// blank lines and lines starting with `#` or `//` are skipped; --param wins.
     #[arg(long = "params", value_name = "FILE")]
     pub param_files: Vec<PathBuf>,
+    /// Unit check: `warn` (W401-W403, the default), `strict` (E401-E403, exit 1) or `off`.
+    #[arg(long, value_enum, default_value = "warn", value_name = "MODE")]
+    pub units: UnitsMode,
+}
+
+/// `--units`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum UnitsMode {
+    Warn,
+    Strict,
+    Off,
+}
+
+impl From<UnitsMode> for oleo::units::UnitCheck {
+    fn from(m: UnitsMode) -> Self {
+        match m {
+            UnitsMode::Warn => oleo::units::UnitCheck::Warn,
+            UnitsMode::Strict => oleo::units::UnitCheck::Strict,
+            UnitsMode::Off => oleo::units::UnitCheck::Off,
+        }
+    }
 }
 
 impl ModelArgs {
@@ -76,6 +97,7 @@ impl ModelArgs {
             libs: self.libs.clone(),
             params,
             ignore_env: false,
+            units: self.units.into(),
         })
     }
 }

@@ -39,7 +39,14 @@ pub fn sweep(args: &SweepArgs) -> ExitCode {
             Err(d) => return report(&oleo::diagnostics::SourceMap::new(), &[d]),
         }
     }
-    let req = request!(args.model);
+    let mut req = request!(args.model);
+    // Units (and the other flattening warnings) once for the model, not at every point.
+    if req.units != oleo::units::UnitCheck::Off {
+        if let Err(code) = super::flatten_model(&req) {
+            return code;
+        }
+        req.units = oleo::units::UnitCheck::Off;
+    }
     let points = match oleo::sweep::sweep(&req, &axes, args.steady) {
         Ok(p) => p,
         Err(errs) => {
