@@ -5,8 +5,12 @@ use std::process::ExitCode;
 
 use clap::Args;
 
+use std::collections::HashMap;
+
 use oleo::diagnostics::Diagnostic;
+use oleo::flat::Variable;
 use oleo::flatten::check_balance;
+use oleo::units::DisplayConversion;
 
 use super::{flatten_model, print_timings, report, request, warn, ModelArgs};
 
@@ -29,9 +33,18 @@ pub struct SimulateArgs {
     /// Variables to write: names or glob patterns, comma-separated (`gear.*,x[1]`).
     #[arg(long, value_delimiter = ',')]
     vars: Vec<String>,
-    /// Also plot the written variables (by extension: .svg or .png).
+    /// Also plot the written variables (by extension: .svg or .png), each in its
+    /// `displayUnit` (angles in deg, pressures in bar where the model says so).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Write each variable in its `displayUnit` (rad as deg, Pa as bar, K as degC) rather
+    /// than its `unit`; the column names stay the same.
+    #[arg(long)]
+    display_units: bool,
+    /// Add a second header row with each column's unit (the display unit with
+    /// --display-units; `s` for time, empty where a variable has none).
+    #[arg(long)]
+    units_row: bool,
     /// Linear solver: dense, sparse (KLU) or auto.
     #[arg(long, default_value = "auto")]
     solver: String,
@@ -44,7 +57,16 @@ pub struct SimulateArgs {
 }
 
 /// Streams selected columns to the CSV writer and keeps them for the plot.
-struct CsvSink {
+struct CsvSink<'f> {
+    /// The model's variables by name, for their units (only with --display-units,
+    /// --units-row or --plot).
+    vars: Option<HashMap<&'f str, &'f Variable>>,
+    display_units: bool,
+    units_row: bool,
+    /// Per written column, the conversion into its display unit (--display-units).
+    convert: Vec<Option<DisplayConversion>>,
+    /// The values as written (converted), for the row.
+    written: Vec<f64>,
     path: PathBuf,
     writer: Option<oleo::output::CsvWriter>,
     patterns: Vec<String>,
@@ -57,7 +79,13 @@ struct CsvSink {
     row: Vec<f64>,
 }
 
-impl oleo::solve::simulate::Sink for CsvSink {
+impl CsvSink<'_> {
+    fn variable(&self, name: &str) -> Option<&Variable> {
+        self.vars.as_ref()?.get(name).copied()
+    }
+}
+
+impl oleo::solve::simulate::Sink for CsvSink<'_> {
     fn header(&mut self, names: &[String]) -> Result<(), Diagnostic> {
         self.selected = if self.patterns.is_empty() {
             (0..names.len()).collect()
@@ -65,7 +93,30 @@ impl oleo::solve::simulate::Sink for CsvSink {
             oleo::output::select_vars(names, &self.patterns)?
         };
         self.names = self.selected.iter().map(|i| names[*i].clone()).collect();
-        self.writer = Some(oleo::output::CsvWriter::create(&self.path, &self.names)?);
+        if self.display_units {
+            self.convert = self
+                .names
+                .iter()
+                .map(|n| self.variable(n).and_then(DisplayConversion::of))
+                .collect();
+        }
+        self.writer = Some(if self.units_row {
+            let units: Vec<String> = self
+                .names
+                .iter()
+                .zip(self.convert.iter().chain(std::iter::repeat(&None)))
+                .map(|(n, c)| match c {
+                    Some(c) => c.display.clone(),
+                    None => self
+                        .variable(n)
+                        .and_then(|v| v.unit.clone())
+                        .unwrap_or_default(),
+                })
+                .collect();
+            oleo::output::CsvWriter::create_with_units(&self.path, &self.names, &units)?
+        } else {
+            oleo::output::CsvWriter::create(&self.path, &self.names)?
+        });
         self.columns = vec![Vec::new(); self.names.len()];
         Ok(())
     }
@@ -74,7 +125,18 @@ impl oleo::solve::simulate::Sink for CsvSink {
         self.row.clear();
         self.row.extend(self.selected.iter().map(|i| values[*i]));
         if let Some(w) = &mut self.writer {
-            w.write_row(t, &self.row)?;
+            if self.convert.iter().any(Option::is_some) {
+                self.written.clear();
+                self.written.extend(
+                    self.row
+                        .iter()
+                        .zip(&self.convert)
+                        .map(|(x, c)| c.as_ref().map_or(*x, |c| c.apply(*x))),
+                );
+                w.write_row(t, &self.written)?;
+            } else {
+                w.write_row(t, &self.row)?;
+            }
         }
         if self.keep {
             self.time.push(t);
@@ -125,7 +187,18 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         Err(errs) => return report(&lib.sources, &errs),
     };
     let progress = oleo::output::Progress::new(opts.start, opts.stop, args.quiet);
+    let vars = (args.display_units || args.units_row || args.plot.is_some()).then(|| {
+        flat.variables
+            .iter()
+            .map(|v| (v.name.as_str(), v))
+            .collect::<HashMap<&str, &Variable>>()
+    });
     let mut sink = CsvSink {
+        vars,
+        display_units: args.display_units,
+        units_row: args.units_row,
+        convert: Vec::new(),
+        written: Vec::new(),
         path: args.out.clone(),
         writer: None,
         patterns: args.vars.clone(),
@@ -163,19 +236,23 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         eprintln!("note: {n}");
     }
     if let Some(plot) = &args.plot {
-        let units: Vec<Option<String>> = sink
-            .names
-            .iter()
-            .map(|n| flat.var_id(n).and_then(|v| flat.variables[v].unit.clone()))
-            .collect();
+        // Each series in its display unit where the variable has one.
         let series: Vec<(String, Vec<f64>, Option<String>)> = sink
             .names
             .iter()
-            .cloned()
-            .zip(sink.columns.iter().cloned())
-            .zip(units)
-            .map(|((n, c), u)| (n, c, u))
+            .zip(&sink.columns)
             .take(16)
+            .map(|(n, c)| {
+                let var = sink.variable(n);
+                match var.and_then(DisplayConversion::of) {
+                    Some(conv) => (
+                        n.clone(),
+                        c.iter().map(|x| conv.apply(*x)).collect(),
+                        Some(conv.display.clone()),
+                    ),
+                    None => (n.clone(), c.clone(), var.and_then(|v| v.unit.clone())),
+                }
+            })
             .collect();
         if let Err(e) = oleo::output::plot_time_series(plot, &flat.name, &sink.time, &series) {
             return report(&lib.sources, &[e.into()]);

@@ -67,6 +67,26 @@ impl CsvWriter {
         names: &[String],
         policy: FlushPolicy,
     ) -> Result<CsvWriter, OutputError> {
+        CsvWriter::create_full(path, names, None, policy)
+    }
+
+    /// As [`CsvWriter::create`], with a second header row holding each column's unit
+    /// (`s` for `time`, then one per name; empty where there is none). Readers that take
+    /// the first row as names find the same columns; [`read_csv`] recognises the row.
+    pub fn create_with_units(
+        path: impl AsRef<Path>,
+        names: &[String],
+        units: &[String],
+    ) -> Result<CsvWriter, OutputError> {
+        CsvWriter::create_full(path, names, Some(units), FlushPolicy::default())
+    }
+
+    fn create_full(
+        path: impl AsRef<Path>,
+        names: &[String],
+        units: Option<&[String]>,
+        policy: FlushPolicy,
+    ) -> Result<CsvWriter, OutputError> {
         let path = path.as_ref();
         let mut seen = std::collections::HashSet::new();
         for n in names {
@@ -92,6 +112,17 @@ impl CsvWriter {
         header
             .write_record(std::iter::once("time").chain(names.iter().map(String::as_str)))
             .map_err(|e| OutputError::io(path, "cannot format the header", e))?;
+        if let Some(units) = units {
+            if units.len() != names.len() {
+                return Err(OutputError::new(
+                    path,
+                    format!("{} units for {} columns", units.len(), names.len()),
+                ));
+            }
+            header
+                .write_record(std::iter::once("s").chain(units.iter().map(String::as_str)))
+                .map_err(|e| OutputError::io(path, "cannot format the units row", e))?;
+        }
         let header = header
             .into_inner()
             .map_err(|e| OutputError::io(path, "cannot format the header", e.error()))?;
@@ -303,6 +334,9 @@ fn push_scientific(out: &mut String, digits: &str, exp10: i32) {
 pub struct ResultTable {
     pub names: Vec<String>,
     pub columns: Vec<Vec<f64>>,
+    /// The units row under the names (`simulate --units-row`), one per column; empty if
+    /// the file has none.
+    pub units: Vec<String>,
 }
 
 impl ResultTable {
@@ -333,7 +367,8 @@ impl ResultTable {
     }
 }
 
-/// Read a CSV whose first row names the columns and whose other rows are numbers.
+/// Read a CSV whose first row names the columns and whose other rows are numbers. A second
+/// row whose first field is not a number is the units row (`simulate --units-row`).
 ///
 /// A run killed while writing can leave a last line cut short (no final newline, too few
 /// fields or a cut number): that line alone is dropped. Anything else that does not parse is
@@ -356,7 +391,19 @@ pub fn read_csv(path: impl AsRef<Path>) -> Result<ResultTable, OutputError> {
         return Err(OutputError::new(path, "no header row"));
     }
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    let records: Vec<_> = rdr.records().collect();
+    let mut records: Vec<_> = rdr.records().collect();
+    let mut units = Vec::new();
+    let is_units_row = |r: &::csv::StringRecord| {
+        r.len() == names.len() && r.get(0).is_some_and(|t| t.trim().parse::<f64>().is_err())
+    };
+    if records
+        .first()
+        .is_some_and(|r| r.as_ref().is_ok_and(is_units_row))
+    {
+        if let Ok(first) = records.remove(0) {
+            units = first.iter().map(str::to_string).collect();
+        }
+    }
     let last = records.len().saturating_sub(1);
     for (i, rec) in records.into_iter().enumerate() {
         let truncated_tail = i == last && !ends_cleanly;
@@ -392,7 +439,11 @@ pub fn read_csv(path: impl AsRef<Path>) -> Result<ResultTable, OutputError> {
             Err(reason) => return Err(OutputError::new(path, reason)),
         }
     }
-    Ok(ResultTable { names, columns })
+    Ok(ResultTable {
+        names,
+        columns,
+        units,
+    })
 }
 
 #[cfg(test)]
