@@ -305,6 +305,14 @@ const CASES: &[Case] = &[
         ],
     },
     Case {
+        // x and p are solved only after later equations: x through y, two hops away.
+        name: "inference_propagates_through_chains",
+        options: &[],
+        text: "model M\n  Real x;\n  Real y;\n  Real p;\n  Real F(unit = \"N\") = 1;\n  Real v(unit = \"m/s\") = 1;\n  parameter Real s0(unit = \"s\") = 1;\nequation\n  x*p = F;\n  x = y;\n  y = v;\n  p = 3*s0;\nend M;\n",
+        expect: &[("W401", 9)],
+        messages: &["`F` in \"N\""],
+    },
+    Case {
         name: "sqrt_and_powers",
         options: &[],
         text: "model M\n  Real A(unit = \"m2\") = 4;\n  Real d(unit = \"m\");\n  Real V(unit = \"m3\");\n  Real e(unit = \"m\");\nequation\n  d = sqrt(A);\n  V = d^3;\n  e = A^(1/2) + 2*d;\nend M;\n",
