@@ -23,3 +23,4 @@ pub mod structure;
 pub mod sweep;
 pub mod syntax;
 pub mod timing;
+pub mod units;

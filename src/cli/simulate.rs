@@ -5,10 +5,13 @@ use std::process::ExitCode;
 
 use clap::Args;
 
+use std::collections::HashMap;
+
 use oleo::diagnostics::Diagnostic;
-use oleo::flat::FlatModel;
+use oleo::flat::{FlatModel, Variable};
 use oleo::flatten::check_balance;
 use oleo::solve::simulate::{SimOptions, Simulation};
+use oleo::units::DisplayConversion;
 
 use super::{flatten_model, print_timings, report, request, warn, ModelArgs};
 
@@ -33,9 +36,18 @@ pub struct SimulateArgs {
     #[arg(long, value_delimiter = ',')]
     vars: Vec<String>,
     /// Also plot (by extension: .svg or .png) the --vars columns, or without --vars the
-    /// states.
+    /// states, each in its `displayUnit` (angles in deg, pressures in bar where the model
+    /// says so).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Write each variable in its `displayUnit` (rad as deg, Pa as bar, K as degC) rather
+    /// than its `unit`; the column names stay the same.
+    #[arg(long)]
+    display_units: bool,
+    /// Add a second header row with each column's unit (the display unit with
+    /// --display-units; `s` for time, empty where a variable has none).
+    #[arg(long)]
+    units_row: bool,
     /// Linear solver: dense, sparse (KLU) or auto.
     #[arg(long, default_value = "auto")]
     solver: String,
@@ -48,7 +60,16 @@ pub struct SimulateArgs {
 }
 
 /// Streams selected columns to the CSV writer and keeps them for the plot.
-struct CsvSink {
+struct CsvSink<'f> {
+    /// The model's variables by name, for their units (only with --display-units,
+    /// --units-row or --plot).
+    vars: Option<HashMap<&'f str, &'f Variable>>,
+    display_units: bool,
+    units_row: bool,
+    /// Per written column, the conversion into its display unit (--display-units).
+    convert: Vec<Option<DisplayConversion>>,
+    /// The values as written (converted), for the row.
+    written: Vec<f64>,
     path: PathBuf,
     writer: Option<oleo::output::CsvWriter>,
     patterns: Vec<String>,
@@ -61,7 +82,13 @@ struct CsvSink {
     row: Vec<f64>,
 }
 
-impl oleo::solve::simulate::Sink for CsvSink {
+impl CsvSink<'_> {
+    fn variable(&self, name: &str) -> Option<&Variable> {
+        self.vars.as_ref()?.get(name).copied()
+    }
+}
+
+impl oleo::solve::simulate::Sink for CsvSink<'_> {
     fn header(&mut self, names: &[String]) -> Result<(), Diagnostic> {
         self.selected = if self.patterns.is_empty() {
             (0..names.len()).collect()
@@ -69,7 +96,30 @@ impl oleo::solve::simulate::Sink for CsvSink {
             oleo::output::select_vars(names, &self.patterns)?
         };
         self.names = self.selected.iter().map(|i| names[*i].clone()).collect();
-        self.writer = Some(oleo::output::CsvWriter::create(&self.path, &self.names)?);
+        if self.display_units {
+            self.convert = self
+                .names
+                .iter()
+                .map(|n| self.variable(n).and_then(DisplayConversion::of))
+                .collect();
+        }
+        self.writer = Some(if self.units_row {
+            let units: Vec<String> = self
+                .names
+                .iter()
+                .zip(self.convert.iter().chain(std::iter::repeat(&None)))
+                .map(|(n, c)| match c {
+                    Some(c) => c.display.clone(),
+                    None => self
+                        .variable(n)
+                        .and_then(|v| v.unit.clone())
+                        .unwrap_or_default(),
+                })
+                .collect();
+            oleo::output::CsvWriter::create_with_units(&self.path, &self.names, &units)?
+        } else {
+            oleo::output::CsvWriter::create(&self.path, &self.names)?
+        });
         self.columns = vec![Vec::new(); self.names.len()];
         Ok(())
     }
@@ -78,7 +128,18 @@ impl oleo::solve::simulate::Sink for CsvSink {
         self.row.clear();
         self.row.extend(self.selected.iter().map(|i| values[*i]));
         if let Some(w) = &mut self.writer {
-            w.write_row(t, &self.row)?;
+            if self.convert.iter().any(Option::is_some) {
+                self.written.clear();
+                self.written.extend(
+                    self.row
+                        .iter()
+                        .zip(&self.convert)
+                        .map(|(x, c)| c.as_ref().map_or(*x, |c| c.apply(*x))),
+                );
+                w.write_row(t, &self.written)?;
+            } else {
+                w.write_row(t, &self.row)?;
+            }
         }
         if self.keep {
             self.time.push(t);
@@ -132,7 +193,18 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         opts.interval = default_interval(&mut sim, &opts, args.quiet);
     }
     let progress = oleo::output::Progress::new(opts.start, opts.stop, args.quiet);
+    let vars = (args.display_units || args.units_row || args.plot.is_some()).then(|| {
+        flat.variables
+            .iter()
+            .map(|v| (v.name.as_str(), v))
+            .collect::<HashMap<&str, &Variable>>()
+    });
     let mut sink = CsvSink {
+        vars,
+        display_units: args.display_units,
+        units_row: args.units_row,
+        convert: Vec::new(),
+        written: Vec::new(),
         path: args.out.clone(),
         writer: None,
         patterns: args.vars.clone(),
@@ -261,11 +333,16 @@ fn plot_results(
     let series: Vec<(String, Vec<f64>, Option<String>)> = chosen
         .iter()
         .map(|&i| {
+            // Each series in its display unit where the variable has one.
             let name = sink.names[i].clone();
-            let unit = flat
-                .var_id(&name)
-                .and_then(|v| flat.variables[v].unit.clone());
-            (name, sink.columns[i].clone(), unit)
+            let var = flat.var_id(&name).map(|v| &flat.variables[v]);
+            match var.and_then(DisplayConversion::of) {
+                Some(conv) => {
+                    let values = sink.columns[i].iter().map(|x| conv.apply(*x)).collect();
+                    (name, values, Some(conv.display.clone()))
+                }
+                None => (name, sink.columns[i].clone(), var.and_then(|v| v.unit.clone())),
+            }
         })
         .collect();
     oleo::output::plot_time_series(plot, &flat.name, &sink.time, &series).map_err(Into::into)
