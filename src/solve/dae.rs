@@ -516,7 +516,7 @@ impl Dae {
                         var.name,
                         flat::format_real(values[e.var])
                     ),
-                    var.span,
+                    var.spans.fixed.or(var.spans.start).unwrap_or(var.span),
                 ));
             }
         }

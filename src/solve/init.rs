@@ -13,7 +13,7 @@ use crate::flatten::matching_in_order;
 
 use super::dae::Dae;
 use super::runtime::System;
-use super::sparse_newton::{LinearPath, NewtonMatrix};
+use super::sparse_newton::{LinearPath, NewtonMatrix, RankDeficiency, LEAST_SQUARES_MAX};
 
 /// The initial-condition rows chosen for the Newton system.
 pub struct InitProblem {
@@ -337,12 +337,21 @@ fn newton(
     };
     let scale = 1.0 + y.iter().fold(0.0f64, |a, x| a.max(x.abs()));
     let tol = 1e-12 * scale;
+    let norm2 = |g: &[f64]| {
+        g.iter()
+            .zip(&row_scale)
+            .map(|(x, s)| (x * s) * (x * s))
+            .sum::<f64>()
+            .sqrt()
+    };
     let mut f = norm(&g);
     let mut step = vec![0.0; m];
     // Converged when the residual is small and Newton's last step was too: a residual
     // inside `tol` can still hide a variable far off when its equations are stiff in it
     // (an orifice's pressure drop inside a flow balance), and IDA then fails to start.
     let mut step_small = false;
+    // The rank deficiency of the last singular iteration, for the report if Newton fails.
+    let mut last_deficiency: Option<RankDeficiency> = None;
     for iter in 0..100 {
         if f <= tol && step_small {
             return Ok(());
@@ -352,60 +361,109 @@ fn newton(
             jacobian(problem, sys, t0, y, yp, &mut jm, &mut scratch)
                 .map_err(|e| vec![Diagnostic::new(Code::Initialization, e)])?;
         }
+        let g0 = g.clone();
         for (s, gi) in step.iter_mut().zip(&g) {
             *s = -gi;
         }
-        let singular = jm.solve(&mut step).is_err();
-        if singular && f <= tol {
-            return Ok(()); // consistent, at a point where the Jacobian is singular
-        }
-        step_small = !singular
-            && (0..n)
-                .map(|i| step[i].abs() / (1.0 + y[i].abs()))
-                .chain(
-                    problem
-                        .diff
-                        .iter()
-                        .enumerate()
-                        .map(|(k, &i)| step[n + k].abs() / (1.0 + yp[i].abs())),
-                )
-                .fold(0.0f64, f64::max)
-                <= 1e-10;
-        if f <= tol && step_small {
-            return Ok(());
-        }
-        if singular {
-            return Err(vec![not_converged(
-                problem,
-                dae,
-                &g,
-                "the Jacobian of the initial system is singular at the current point",
-            )]);
-        }
-        // Backtracking line search on the max-norm of the residual.
-        let (y0, yp0) = (y.to_vec(), yp.to_vec());
-        let mut alpha = 1.0;
-        let mut accepted = false;
-        while alpha > 1e-6 {
-            for i in 0..n {
-                y[i] = y0[i] + alpha * step[i];
+        // A singular matrix (a consistent start where a constraint's gradient vanishes,
+        // or redundant equations) gets the least-squares, minimum-norm step instead.
+        let mut deficiency = None;
+        let regular = jm.solve(&mut step).is_ok();
+        if !regular {
+            for (s, gi) in step.iter_mut().zip(&g) {
+                *s = -gi;
             }
-            for (k, &i) in problem.diff.iter().enumerate() {
-                yp[i] = yp0[i] + alpha * step[n + k];
-            }
-            if eval(sys, y, yp, &mut g, &mut scratch).is_ok() {
-                let f_new = norm(&g);
-                // The first full steps are taken even if the residual grows: a product of
-                // unknowns that all start at 0 (p = f v) looks worse after the step that
-                // fixes f and v, and is exact after the next. Only then damp.
-                let trusted = iter < 3 && alpha == 1.0 && f_new < 1e6 * f.max(1e-300);
-                if f_new.is_finite() && (trusted || f_new < (1.0 - 1e-4 * alpha) * f) {
-                    f = f_new;
-                    accepted = true;
-                    break;
+            match jm.solve_least_squares(&mut step) {
+                Ok(d) => {
+                    deficiency = Some(d.clone());
+                    last_deficiency = Some(d);
+                }
+                Err(_) if f <= tol => return Ok(()), // consistent at a singular point
+                Err(_) => {
+                    let mut d = not_converged(
+                        problem,
+                        dae,
+                        &g,
+                        "the Jacobian of the initial system is singular at the current point",
+                    );
+                    if m > LEAST_SQUARES_MAX {
+                        d = d.note(format!("the least-squares fallback is limited to {LEAST_SQUARES_MAX} unknowns; this system has {m}"));
+                    }
+                    return Err(vec![d]);
                 }
             }
-            alpha *= 0.5;
+        }
+        step_small = (0..n)
+            .map(|i| step[i].abs() / (1.0 + y[i].abs()))
+            .chain(
+                problem
+                    .diff
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &i)| step[n + k].abs() / (1.0 + yp[i].abs())),
+            )
+            .fold(0.0f64, f64::max)
+            <= 1e-10;
+        if f <= tol && (step_small || deficiency.is_some()) {
+            return Ok(());
+        }
+        if let Some(d) = &deficiency {
+            if step_small {
+                // The least-squares point of a singular system, and still a residual:
+                // its equations contradict each other, or the start sits where their
+                // gradients vanish.
+                return Err(vec![singular_failure(problem, dae, &g, d)]);
+            }
+        }
+        // Backtracking line search on the max-norm of the residual (or, for a
+        // least-squares step, on its 2-norm, which that step is a descent direction of).
+        // A Newton step that finds no descent (a nearly singular matrix gives a huge,
+        // useless step) is replaced by the least-squares step once.
+        let (y0, yp0) = (y.to_vec(), yp.to_vec());
+        let (f0, f2) = (f, norm2(&g));
+        let mut accepted = false;
+        for attempt in 0..2 {
+            if attempt == 1 {
+                if deficiency.is_some() || m > LEAST_SQUARES_MAX {
+                    break;
+                }
+                for (s, gi) in step.iter_mut().zip(&g0) {
+                    *s = -gi;
+                }
+                match jm.solve_least_squares(&mut step) {
+                    Ok(d) => deficiency = Some(d),
+                    Err(_) => break,
+                }
+            }
+            let mut alpha = 1.0;
+            while alpha > 1e-6 {
+                for i in 0..n {
+                    y[i] = y0[i] + alpha * step[i];
+                }
+                for (k, &i) in problem.diff.iter().enumerate() {
+                    yp[i] = yp0[i] + alpha * step[n + k];
+                }
+                if eval(sys, y, yp, &mut g, &mut scratch).is_ok() {
+                    let f_new = norm(&g);
+                    // The first full steps are taken even if the residual grows: a
+                    // product of unknowns that all start at 0 (p = f v) looks worse after
+                    // the step that fixes f and v, and is exact after the next. Only then
+                    // damp.
+                    let trusted = iter < 3 && alpha == 1.0 && f_new < 1e6 * f0.max(1e-300);
+                    let descent = deficiency.is_some() && norm2(&g) < (1.0 - 1e-4 * alpha) * f2;
+                    if f_new.is_finite()
+                        && (trusted || descent || f_new < (1.0 - 1e-4 * alpha) * f0)
+                    {
+                        f = f_new;
+                        accepted = true;
+                        break;
+                    }
+                }
+                alpha *= 0.5;
+            }
+            if accepted {
+                break;
+            }
         }
         if !accepted {
             y.copy_from_slice(&y0);
@@ -414,6 +472,9 @@ fn newton(
             if norm(&g) <= 1e-8 * scale {
                 return Ok(()); // as good as floating point allows
             }
+            if let Some(d) = &last_deficiency {
+                return Err(vec![singular_failure(problem, dae, &g, d)]);
+            }
             return Err(vec![not_converged(
                 problem,
                 dae,
@@ -421,6 +482,9 @@ fn newton(
                 "Newton's method made no progress (line search failed)",
             )]);
         }
+    }
+    if let Some(d) = &last_deficiency {
+        return Err(vec![singular_failure(problem, dae, &g, d)]);
     }
     Err(vec![not_converged(
         problem,
@@ -474,6 +538,87 @@ fn row_origin(problem: &InitProblem, dae: &Dae, r: usize) -> (String, Option<Spa
             problem.labels.get(r - n).cloned().unwrap_or_default(),
             problem.spans.get(r - n).copied(),
         )
+    }
+}
+
+/// Name of column `c` of the initial system: `y[c]`, then the derivatives of the
+/// differential entries.
+fn column_name(problem: &InitProblem, dae: &Dae, c: usize) -> String {
+    let n = dae.y.len();
+    if c < n {
+        dae.y[c].name.clone()
+    } else {
+        problem
+            .diff
+            .get(c - n)
+            .map(|&i| format!("der({})", dae.y[i].name))
+            .unwrap_or_default()
+    }
+}
+
+/// A singular initial system that Newton's method could not solve: the dependent
+/// equations (initial conditions first, as they are the user's choice, then by the size
+/// of their residual) and the variables they leave undetermined. Either the equations
+/// contradict each other, or the start sits where their gradients vanish (`x^2 = 1`
+/// from `x = 0`): from a singular point the two look alike, so the message says both.
+fn singular_failure(problem: &InitProblem, dae: &Dae, g: &[f64], d: &RankDeficiency) -> Diagnostic {
+    let n = dae.residuals.len();
+    let mut rows: Vec<usize> = Vec::new();
+    for dep in &d.dependent_rows {
+        for &(r, _) in dep {
+            if !rows.contains(&r) && r < g.len() {
+                rows.push(r);
+            }
+        }
+    }
+    rows.sort_by(|&a, &b| {
+        (a < n).cmp(&(b < n)).then(
+            g[b].abs()
+                .partial_cmp(&g[a].abs())
+                .unwrap_or(std::cmp::Ordering::Equal),
+        )
+    });
+    let mut cols: Vec<usize> = Vec::new();
+    for free in &d.free_columns {
+        for &(c, _) in free {
+            if !cols.contains(&c) {
+                cols.push(c);
+            }
+        }
+    }
+    cols.sort_unstable();
+    let mut diag = Diagnostic::new(
+        Code::Initialization,
+        format!(
+            "initialisation failed: the Jacobian of the initial system is singular at the current point (rank {} of {}), and no least-squares step satisfies these equations: they contradict each other, or the start values sit where their gradients vanish",
+            d.rank,
+            g.len()
+        ),
+    );
+    for &r in rows.iter().take(8) {
+        let (what, span) = row_origin(problem, dae, r);
+        if diag.span.is_none() {
+            if let Some(span) = span {
+                diag = diag.at(span).label("one of the dependent conditions");
+            }
+        }
+        diag = diag.note(format!("dependent (residual {:.3e}): {what}", g[r]));
+    }
+    if !cols.is_empty() {
+        let names: Vec<String> = cols
+            .iter()
+            .take(8)
+            .map(|&c| format!("`{}`", column_name(problem, dae, c)))
+            .collect();
+        diag = diag.note(format!(
+            "these equations leave undetermined: {}",
+            names.join(", ")
+        ));
+    }
+    if rows.iter().any(|&r| r >= n) {
+        diag.with_help("remove one of the conflicting initial conditions (`fixed = true` or an initial equation) or change its value to agree with the others; if they agree, start the undetermined variables away from where the equations' gradients vanish")
+    } else {
+        diag.with_help("if these equations are dependent and disagree, remove or correct one; if they have a solution, start the undetermined variables away from where the equations' gradients vanish")
     }
 }
 

@@ -6,6 +6,11 @@
 //! symbolic analysis (fill-reducing column order, elimination tree) done once for the
 //! pattern; a dense matrix of 1e4 unknowns is 800 MB and its LU minutes. Small systems are
 //! solved dense, which is faster below [`DENSE_MAX`].
+//!
+//! A singular matrix has a least-squares fallback ([`NewtonMatrix::solve_least_squares`]):
+//! the minimum-norm step from an SVD of the equilibrated matrix, with the rank and the
+//! dependent rows and undetermined columns, so that a consistent but singular system (a
+//! pendulum started horizontal) still converges and an inconsistent one can be named.
 
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
@@ -29,6 +34,32 @@ pub enum LinearPath {
 /// The matrix is singular (structurally, or numerically: a non-finite step).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Singular;
+
+/// Largest system the least-squares fallback factors (a dense SVD: 8 MB and about 0.1 s
+/// at this size, growing with the cube).
+pub const LEAST_SQUARES_MAX: usize = 1000;
+
+/// Singular values below this fraction of the largest count as zero (of the matrix with
+/// rows and columns scaled to a largest entry of 1).
+const RANK_TOLERANCE: f64 = 1e-10;
+
+/// What the least-squares solve found about a rank-deficient matrix.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RankDeficiency {
+    /// Numerical rank (below the size: the matrix is singular).
+    pub rank: usize,
+    /// Per rank deficiency (at most [`NULL_VECTORS`]): the rows of a dependent combination
+    /// (a left null vector's entries, scaled to a largest magnitude of 1, small ones
+    /// dropped), and the columns the rows leave undetermined (a right null vector's).
+    pub dependent_rows: Vec<Vec<(usize, f64)>>,
+    pub free_columns: Vec<Vec<(usize, f64)>>,
+    /// The part of the right-hand side no step can remove (scaled rows, 2-norm): zero
+    /// for a consistent system.
+    pub residual: f64,
+}
+
+/// How many null vectors a [`RankDeficiency`] reports.
+pub const NULL_VECTORS: usize = 4;
 
 /// A square matrix with a fixed pattern, its values, and the means to solve with it.
 /// Cloning is cheap next to a factorisation (the symbolic LU is shared).
@@ -138,6 +169,85 @@ impl NewtonMatrix {
         }
         if rhs.iter().all(|x| x.is_finite()) {
             Ok(())
+        } else {
+            Err(Singular)
+        }
+    }
+
+    /// Least-squares solve of `J x = rhs` in place, for a singular `J`: the minimum-norm
+    /// `x` of the least residual, from an SVD of `R J C` (rows, then columns scaled to a
+    /// largest entry of 1, so the rank does not depend on the equations' units). For a
+    /// consistent system this is an exact solution; otherwise `residual` says how far.
+    /// `Err` above [`LEAST_SQUARES_MAX`] unknowns or if the SVD does not converge.
+    pub fn solve_least_squares(&self, rhs: &mut [f64]) -> Result<RankDeficiency, Singular> {
+        let m = self.m;
+        if rhs.len() != m || m > LEAST_SQUARES_MAX || rhs.iter().any(|x| !x.is_finite()) {
+            return Err(Singular);
+        }
+        let mut a = self.to_dense();
+        if a.col_iter().any(|c| c.iter().any(|x| !x.is_finite())) {
+            return Err(Singular);
+        }
+        let inv = |s: f64| if s > 0.0 { 1.0 / s } else { 1.0 };
+        let row_scale: Vec<f64> = self.row_max_abs().into_iter().map(inv).collect();
+        for j in 0..m {
+            for i in 0..m {
+                a[(i, j)] *= row_scale[i];
+            }
+        }
+        let col_scale: Vec<f64> = (0..m)
+            .map(|j| inv((0..m).fold(0.0f64, |acc, i| acc.max(a[(i, j)].abs()))))
+            .collect();
+        for (j, cs) in col_scale.iter().enumerate() {
+            for i in 0..m {
+                a[(i, j)] *= cs;
+            }
+        }
+        let svd = a.thin_svd().map_err(|_| Singular)?;
+        let (u, v, s) = (svd.U(), svd.V(), svd.S().column_vector());
+        let s_max = if m > 0 { s[0] } else { 0.0 };
+        let cutoff = RANK_TOLERANCE * s_max.max(f64::MIN_POSITIVE);
+        let rank = (0..m).filter(|&k| s[k] > cutoff).count();
+        let b: Vec<f64> = rhs.iter().zip(&row_scale).map(|(x, r)| x * r).collect();
+        // x = C V S⁺ Uᵀ (R b), over the singular values above the cutoff.
+        let mut z = vec![0.0; m];
+        for k in 0..rank {
+            let coef = (0..m).map(|i| u[(i, k)] * b[i]).sum::<f64>() / s[k];
+            for (j, zj) in z.iter_mut().enumerate() {
+                *zj += coef * v[(j, k)];
+            }
+        }
+        // What is left of R b outside the range of R J C (the null directions of Uᵀ).
+        let mut left = b.clone();
+        for k in 0..rank {
+            let coef = (0..m).map(|i| u[(i, k)] * b[i]).sum::<f64>();
+            for (i, li) in left.iter_mut().enumerate() {
+                *li -= coef * u[(i, k)];
+            }
+        }
+        let residual = left.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for (j, x) in rhs.iter_mut().enumerate() {
+            *x = z[j] * col_scale[j];
+        }
+        // The smallest singular values' vectors: which rows depend on each other, which
+        // columns they leave free.
+        let significant = |get: &dyn Fn(usize) -> f64| -> Vec<(usize, f64)> {
+            let big = (0..m).fold(0.0f64, |acc, i| acc.max(get(i).abs()));
+            (0..m)
+                .filter(|&i| big > 0.0 && get(i).abs() >= 1e-3 * big)
+                .map(|i| (i, get(i) / big))
+                .collect()
+        };
+        let null: Vec<usize> = (rank..m).rev().take(NULL_VECTORS).collect();
+        let dependent_rows = null.iter().map(|&k| significant(&|i| u[(i, k)])).collect();
+        let free_columns = null.iter().map(|&k| significant(&|j| v[(j, k)])).collect();
+        if rhs.iter().all(|x| x.is_finite()) {
+            Ok(RankDeficiency {
+                rank,
+                dependent_rows,
+                free_columns,
+                residual,
+            })
         } else {
             Err(Singular)
         }
@@ -256,6 +366,55 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn least_squares_gives_the_minimum_norm_solution_of_a_consistent_singular_system() {
+        // Rows 0 and 1 are the same equation in different units (x + y = 2, and scaled
+        // by 1024, exactly, so the LU meets a zero pivot); row 2 fixes z. The consistent right-hand side has the solution
+        // set x + y = 2, z = 3, of least norm x = y = 1.
+        let pattern = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 2)];
+        let values = [1.0, 1.0, 1024.0, 1024.0, 2.0];
+        for path in [LinearPath::Dense, LinearPath::Sparse] {
+            let mut a = NewtonMatrix::new(3, &pattern, path).expect("analysis");
+            a.assemble(values);
+            let mut b = vec![2.0, 2048.0, 6.0];
+            assert_eq!(a.solve(&mut b.clone()), Err(Singular));
+            let d = a.solve_least_squares(&mut b).expect("least squares");
+            assert_eq!(d.rank, 2);
+            for (x, e) in b.iter().zip([1.0, 1.0, 3.0]) {
+                assert!((x - e).abs() < 1e-12, "{b:?}");
+            }
+            assert!(d.residual < 1e-12, "consistent: residual {}", d.residual);
+            // The dependent rows are 0 and 1; the free direction is x - y.
+            let rows: Vec<usize> = d.dependent_rows[0].iter().map(|r| r.0).collect();
+            assert_eq!(rows, vec![0, 1]);
+            let cols = &d.free_columns[0];
+            assert_eq!(cols.len(), 2);
+            assert!((cols[0].1 + cols[1].1).abs() < 1e-12, "{cols:?}");
+        }
+    }
+
+    #[test]
+    fn least_squares_measures_an_inconsistent_right_hand_side() {
+        // x + y = 1 and 2x + 2y = 3 contradict each other: the scaled rows (x + y = 1,
+        // x + y = 1.5) miss by 0.5, of which the least-squares residual is 0.5/sqrt(2).
+        let pattern = [(0, 0), (0, 1), (1, 0), (1, 1)];
+        let mut a = NewtonMatrix::new(2, &pattern, LinearPath::Dense).expect("analysis");
+        a.assemble([1.0, 1.0, 2.0, 2.0]);
+        let mut b = vec![1.0, 3.0];
+        let d = a.solve_least_squares(&mut b).expect("least squares");
+        assert_eq!(d.rank, 1);
+        assert!(
+            (d.residual - 0.5 / 2f64.sqrt()).abs() < 1e-12,
+            "{}",
+            d.residual
+        );
+        // The least-squares point: x = y = 0.625 (x + y = 1.25, the mean).
+        assert!(
+            (b[0] - 0.625).abs() < 1e-12 && (b[1] - 0.625).abs() < 1e-12,
+            "{b:?}"
+        );
     }
 
     #[test]
