@@ -86,6 +86,17 @@ pub fn linearize(
     let diff: Vec<usize> = (0..n).filter(|i| dae.y[*i].differential).collect();
     let alg: Vec<usize> = (0..n).filter(|i| !dae.y[*i].differential).collect();
     let (nx, nz) = (diff.len(), alg.len());
+    if dae.visible_states().is_empty() {
+        let d = Diagnostic::new(
+            Code::Cli,
+            format!(
+                "`{}` has no states: no continuous variable is integrated (its variables are discrete, or algebraic functions of time and inputs), so there is no state-space model to linearise",
+                dae.original.name
+            ),
+        )
+        .with_help("simulate it instead; linearisation needs a model with `der(...)` of some variable");
+        return Err(vec![d]);
+    }
     // Inputs: top-level `input` variables.
     let mut input_vars = Vec::new();
     for name in inputs {

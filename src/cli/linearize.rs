@@ -9,7 +9,7 @@ use clap::Args;
 use oleo::diagnostics::SourceMap;
 use oleo::flatten::check_balance;
 
-use super::{cli_error, flatten_model, out, report, request, ModelArgs, NullSink};
+use super::{cli_error, flatten_model, out, report, request, warn, ModelArgs, NullSink};
 
 #[derive(Args)]
 pub struct LinearizeArgs {
@@ -103,6 +103,7 @@ pub fn linearize(args: &LinearizeArgs) -> ExitCode {
     let Some(mut op) = op else {
         return cli_error("no operating point was reached", "check --at");
     };
+    warn(&lib.sources, &sim.init_warnings);
     if args.steady {
         op = match oleo::linearize::steady_state(&mut sim.dae, &op) {
             Ok(s) => s,

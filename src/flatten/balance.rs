@@ -72,6 +72,7 @@ pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
             });
         }
     }
+    held_after_initialisation(m, &unknown, &mut rows);
     let n_unknowns = unknown.iter().filter(|u| **u).count();
     let n_eq = rows.len();
     let n_diff = differentiated.iter().filter(|d| **d).count();
@@ -173,6 +174,60 @@ pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
     Err(vec![d.with_help(
         "add equations for these variables, bind them (`Real x = ...`), or make them parameters",
     )])
+}
+
+/// Discrete unknowns that an initial algorithm or initial equation assigns and no
+/// equation determines are given their value at initialisation and hold it afterwards
+/// (`discrete Real T; initial algorithm T := 3;`): a row each, so they are not reported
+/// as undetermined. Only those the other rows leave unmatched, so a variable that also
+/// has an equation is not counted twice.
+fn held_after_initialisation(m: &FlatModel, unknown: &[bool], rows: &mut Vec<Row>) {
+    let is_discrete = |v: usize| {
+        let var = &m.variables[v];
+        unknown[v]
+            && (var.variability == crate::flat::Variability::Discrete
+                || var.ty != crate::flat::ScalarType::Real)
+    };
+    let mut candidates: Vec<(usize, crate::diagnostics::Span, &str)> = Vec::new();
+    for a in &m.initial_algorithms {
+        for &v in &a.outputs {
+            candidates.push((v, a.origin.span, "initial algorithm"));
+        }
+    }
+    for eq in &m.initial_equations {
+        if let Equation::Equal { lhs, rhs, origin } = eq {
+            for side in [lhs, rhs] {
+                let v = match side {
+                    crate::flat::Expr::Var(v) => *v,
+                    crate::flat::Expr::Builtin(crate::flat::Builtin::Pre, args) => {
+                        match args.as_slice() {
+                            [crate::flat::Expr::Var(v)] => *v,
+                            _ => continue,
+                        }
+                    }
+                    _ => continue,
+                };
+                candidates.push((v, origin.span, "initial equation"));
+            }
+        }
+    }
+    candidates.retain(|(v, _, _)| is_discrete(*v));
+    if candidates.is_empty() {
+        return;
+    }
+    let adj: Vec<Vec<usize>> = rows.iter().map(|r| r.vars.clone()).collect();
+    let (_, var_match) = maximum_matching(&adj, m.variables.len());
+    let mut added = vec![false; m.variables.len()];
+    for (v, span, what) in candidates {
+        if var_match[v].is_none() && !added[v] {
+            added[v] = true;
+            rows.push(Row {
+                label: format!("{} := ... ({what}; held afterwards)", m.variables[v].name),
+                span: Some(span),
+                vars: vec![v],
+            });
+        }
+    }
 }
 
 /// Maximum bipartite matching (augmenting paths, iterative so large models cannot

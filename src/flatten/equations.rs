@@ -52,23 +52,28 @@ impl<'a> Flattener<'a> {
                         initial,
                         statements,
                         span,
-                    } => match self.translate_statements(statements, scope, &[], false) {
-                        Ok(stmts) => {
-                            let mut outputs = Vec::new();
-                            stmts.iter().for_each(|s| s.assigned(&mut outputs));
-                            let alg = flat::Algorithm {
-                                statements: stmts,
-                                outputs,
-                                origin: self.origin(*span, scope),
-                            };
-                            if *initial {
-                                self.model.initial_algorithms.push(alg);
-                            } else {
-                                self.model.algorithms.push(alg);
+                    } => {
+                        self.in_initial_algorithm = *initial;
+                        let translated = self.translate_statements(statements, scope, &[], false);
+                        self.in_initial_algorithm = false;
+                        match translated {
+                            Ok(stmts) => {
+                                let mut outputs = Vec::new();
+                                stmts.iter().for_each(|s| s.assigned(&mut outputs));
+                                let alg = flat::Algorithm {
+                                    statements: stmts,
+                                    outputs,
+                                    origin: self.origin(*span, scope),
+                                };
+                                if *initial {
+                                    self.model.initial_algorithms.push(alg);
+                                } else {
+                                    self.model.algorithms.push(alg);
+                                }
                             }
+                            Err(d) => self.errors.push(d),
                         }
-                        Err(d) => self.errors.push(d),
-                    },
+                    }
                     _ => {}
                 }
             }
@@ -570,9 +575,14 @@ impl<'a> Flattener<'a> {
                     span,
                     "the target of `:=` must be a variable",
                 )? {
+                    let v = &self.model.variables[var];
+                    let free_parameter = self.in_initial_algorithm
+                        && v.variability == flat::Variability::Parameter
+                        && v.fixed == Some(false);
                     if !in_function
+                        && !free_parameter
                         && matches!(
-                            self.model.variables[var].variability,
+                            v.variability,
                             flat::Variability::Parameter | flat::Variability::Constant
                         )
                     {

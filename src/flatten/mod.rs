@@ -143,6 +143,9 @@ pub(crate) struct Flattener<'a> {
     depth: usize,
     /// Variables of components whose instantiation failed (no follow-on E211).
     failed_vars: std::collections::HashSet<VarId>,
+    /// Translating an `initial algorithm`: parameters with `fixed = false` may be
+    /// assigned there (they are unknowns of the initial system, spec §8.6).
+    pub(crate) in_initial_algorithm: bool,
 }
 
 /// Depth of nested component instantiation beyond which a model is taken as recursive.
@@ -166,6 +169,7 @@ pub fn flatten(
         functions: Default::default(),
         depth: 0,
         failed_vars: Default::default(),
+        in_initial_algorithm: false,
     };
     f.run(model, overrides);
     if !f.errors.is_empty() {

@@ -85,6 +85,21 @@ impl Action {
     }
 }
 
+/// An initial condition of the Newton system at the start: an initial equation (or an
+/// initial algorithm's assignment), a `fixed = true` start, or a parameter's binding that
+/// depends on a `fixed = false` parameter.
+#[derive(Debug, Clone)]
+pub struct InitialCondition {
+    /// Residual node (`lhs - rhs`).
+    pub node: NodeId,
+    /// The condition as text, for messages.
+    pub label: String,
+    /// Where the user wrote it: the equation, or the `fixed`/`start` modifier.
+    pub span: Span,
+    /// For a fixed start: the variable and its start value.
+    pub fixed: Option<(VarId, f64)>,
+}
+
 /// An `assert` outside `when`: checked after every step.
 #[derive(Debug, Clone)]
 pub struct Check {
@@ -108,9 +123,22 @@ pub struct Dae {
     pub known_base: u32,
     /// Base of the symbols of `y` entries: `Sym(y_base + i)` (and `Der` of it for `y'`).
     pub y_base: u32,
-    /// Initial-condition residuals (initial equations and fixed starts), with text for
-    /// messages.
-    pub initial: Vec<(NodeId, String, Span)>,
+    /// Initial conditions (initial equations and algorithms, fixed starts, bindings of
+    /// parameters computed at initialisation).
+    pub initial: Vec<InitialCondition>,
+    /// Discrete variables (and non-Real parameters) given their values at
+    /// initialisation, by an initial equation `v = expr` (or `pre(v) = expr`), an initial
+    /// algorithm, or a binding computed then: evaluated in order in the event iteration
+    /// at the start, after the continuous initial system.
+    pub initial_discrete: Vec<(VarId, NodeId)>,
+    /// Real parameters without a value before simulation (`fixed = false`, or bound to
+    /// one): unknowns of the initial system, constant afterwards (spec §8.6). Their
+    /// symbols are known ones.
+    pub free_parameters: Vec<VarId>,
+    /// Start-value residuals `p - start` for `fixed = false` parameters without a
+    /// binding, used if no initial condition determines them (index into
+    /// `free_parameters`, node).
+    pub parameter_starts: Vec<(usize, NodeId)>,
     /// Start-value residuals `y[i] - start` that may be added for differential entries
     /// that no initial condition fixes, in order of preference.
     pub default_starts: Vec<(usize, NodeId)>,
@@ -222,13 +250,63 @@ fn expr_err(e: crate::expr::ExprError, span: Span) -> Vec<Diagnostic> {
     err(code, msg, span)
 }
 
+/// Name of the hidden state a model without continuous unknowns is given (not a valid
+/// Modelica name, so never a clash; left out of results and state lists).
+pub const CLOCK: &str = "$clock";
+
+/// The model with a hidden state `der($clock) = 0`, `$clock(start = 0, fixed = true)`:
+/// IDA then steps a model of only discrete and explicit algebraic variables through its
+/// output instants and events, and the event machinery (zero crossings, `sample`) works
+/// unchanged. The state is constant, so it adds no error and no steps of its own.
+fn with_clock(flat: &FlatModel) -> FlatModel {
+    let mut m = flat.clone();
+    let id = m.variables.len();
+    let mut v = flat::Variable::new(CLOCK.to_string(), flat::ScalarType::Real, Span::default());
+    v.start = Some(Expr::Real(0.0));
+    v.fixed = Some(true);
+    v.protected = true;
+    m.variables.push(v);
+    m.equations.push(Equation::Equal {
+        lhs: Expr::der(Expr::Var(id)),
+        rhs: Expr::Real(0.0),
+        origin: flat::Origin {
+            span: Span::default(),
+            context: "no continuous unknowns".into(),
+        },
+    });
+    m
+}
+
 impl Dae {
-    /// Build the DAE of a flat model.
+    /// Build the DAE of a flat model. A model without continuous unknowns (only
+    /// discrete variables, or algebraic ones solved explicitly) gets a hidden constant
+    /// state, [`CLOCK`], so that IDA has a system to step.
     pub fn build(flat: &FlatModel) -> Result<Dae, Vec<Diagnostic>> {
+        let dae = Dae::build_model(flat)?;
+        if !dae.y.is_empty() {
+            return Ok(dae);
+        }
+        Dae::build_model(&with_clock(flat))
+    }
+
+    /// Is `y[i]` hidden (the [`CLOCK`] of a model without states)?
+    pub fn is_hidden(&self, i: usize) -> bool {
+        self.y.get(i).is_some_and(|e| e.name.starts_with('$'))
+    }
+
+    /// The states users see: differential entries that are not hidden.
+    pub fn visible_states(&self) -> Vec<usize> {
+        (0..self.y.len())
+            .filter(|&i| self.y[i].differential && !self.is_hidden(i))
+            .collect()
+    }
+
+    fn build_model(flat: &FlatModel) -> Result<Dae, Vec<Diagnostic>> {
         let start = std::time::Instant::now();
         let (expanded, sampled) = super::sample::expand_samples(flat);
         let expanded = super::inline::inline_functions(&expanded);
-        let flat = &expanded;
+        let with_initial = super::initial_algorithm::as_initial_equations(&expanded)?;
+        let flat = with_initial.as_ref().unwrap_or(&expanded);
         let Aliased {
             model: m,
             eliminated,
@@ -482,17 +560,27 @@ impl Dae {
             };
 
         // Initial conditions: initial equations, then fixed start values.
+        let mut is_discrete = vec![false; n_vars];
+        for &v in &split.discrete {
+            is_discrete[v] = true;
+        }
         let mut initial = Vec::new();
+        let mut initial_discrete = Vec::new();
         for eq in &m.initial_equations {
             match eq {
                 Equation::Equal { lhs, rhs, origin } => {
+                    if let Some((v, value)) = discrete_definition(lhs, rhs, &is_discrete) {
+                        initial_discrete.push((v, flat_to_y(&mut g, &value, origin.span)?));
+                        continue;
+                    }
                     let l = flat_to_y(&mut g, lhs, origin.span)?;
                     let r = flat_to_y(&mut g, rhs, origin.span)?;
-                    initial.push((
-                        g.sub(l, r),
-                        m.equation_text(eq, "").trim().to_string(),
-                        origin.span,
-                    ));
+                    initial.push(InitialCondition {
+                        node: g.sub(l, r),
+                        label: m.equation_text(eq, "").trim().to_string(),
+                        span: origin.span,
+                        fixed: None,
+                    });
                 }
                 Equation::Assert { .. } => {}
                 Equation::When { origin, .. } => {
@@ -509,15 +597,48 @@ impl Dae {
             if e.order == 0 && var.fixed == Some(true) {
                 let ys = g.sym(Sym(y_base + i as u32));
                 let s = g.constant(values[e.var]);
-                initial.push((
-                    g.sub(ys, s),
-                    format!(
+                initial.push(InitialCondition {
+                    node: g.sub(ys, s),
+                    label: format!(
                         "{} = {} (fixed start)",
                         var.name,
                         flat::format_real(values[e.var])
                     ),
-                    var.spans.fixed.or(var.spans.start).unwrap_or(var.span),
-                ));
+                    span: var.spans.fixed.or(var.spans.start).unwrap_or(var.span),
+                    fixed: Some((e.var, values[e.var])),
+                });
+            }
+        }
+        // Parameters without a value before simulation: Real ones are unknowns of the
+        // initial system (their binding, if any, an initial condition); others are
+        // computed from their binding with the discrete variables.
+        let mut free_parameters = Vec::new();
+        let mut parameter_starts = Vec::new();
+        for (v, var) in m.variables.iter().enumerate() {
+            if var.variability != Variability::Parameter || var.value.is_some() {
+                continue;
+            }
+            let span = var.spans.binding.unwrap_or(var.span);
+            match (&var.binding, var.ty) {
+                (Some(b), flat::ScalarType::Real) => {
+                    let p = g.sym(lay.known(v));
+                    let r = flat_to_y(&mut g, b, span)?;
+                    initial.push(InitialCondition {
+                        node: g.sub(p, r),
+                        label: format!("{} = {} (parameter binding)", var.name, m.show(b)),
+                        span,
+                        fixed: None,
+                    });
+                    free_parameters.push(v);
+                }
+                (Some(b), _) => initial_discrete.push((v, flat_to_y(&mut g, b, span)?)),
+                (None, flat::ScalarType::Real) if var.fixed == Some(false) => {
+                    let p = g.sym(lay.known(v));
+                    let s = g.constant(values[v]);
+                    parameter_starts.push((free_parameters.len(), g.sub(p, s)));
+                    free_parameters.push(v);
+                }
+                _ => {}
             }
         }
         // Fixed starts of non-state unknowns not in y (e.g. an integrated highest
@@ -619,7 +740,7 @@ impl Dae {
             if matches!(
                 var.variability,
                 Variability::Parameter | Variability::Constant
-            ) || var.name.starts_with(super::sample::HIDDEN)
+            ) || var.name.starts_with('$')
             {
                 continue;
             }
@@ -644,6 +765,9 @@ impl Dae {
             known_base: lay.n_nodes,
             y_base,
             initial,
+            initial_discrete,
+            free_parameters,
+            parameter_starts,
             default_starts,
             whens,
             checks,
@@ -747,6 +871,30 @@ fn der_leaves_to_nodes(
         });
     }
     Ok(g.substitute(e, &mut |leaf| nodes.get(&leaf).copied()))
+}
+
+/// `v = e`, `e = v`, `pre(v) = e` or `e = pre(v)` with `v` discrete and not in `e`: the
+/// initial value of a discrete variable.
+fn discrete_definition(lhs: &Expr, rhs: &Expr, is_discrete: &[bool]) -> Option<(VarId, Expr)> {
+    for (a, b) in [(lhs, rhs), (rhs, lhs)] {
+        let v = match a {
+            Expr::Var(v) => *v,
+            Expr::Builtin(flat::Builtin::Pre, args) => match args.as_slice() {
+                [Expr::Var(v)] => *v,
+                _ => continue,
+            },
+            _ => continue,
+        };
+        if !is_discrete.get(v).copied().unwrap_or(false) {
+            continue;
+        }
+        let mut occurs = false;
+        b.visit_vars(&mut |x, _| occurs |= x == v);
+        if !occurs {
+            return Some((v, b.clone()));
+        }
+    }
+    None
 }
 
 /// For each unknown x with an equation `v = der(x)` (or `der(x) = v`) of an unknown v, the
@@ -869,10 +1017,9 @@ impl Dae {
         let blt = structure::blt::blt(&inc, &row_match, n);
         StructureReport {
             states: self
-                .y
-                .iter()
-                .filter(|e| e.differential)
-                .map(|e| e.name.clone())
+                .visible_states()
+                .into_iter()
+                .map(|i| self.y[i].name.clone())
                 .collect(),
             index: self.index,
             derivative_variables: self.y.iter().filter(|e| e.order > 0).count(),

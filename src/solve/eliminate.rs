@@ -157,7 +157,13 @@ pub fn eliminate_algebraic(dae: &mut Dae) -> usize {
         })
         .collect();
     for k in 0..dae.initial.len() {
-        dae.initial[k].0 = map(dae, dae.initial[k].0);
+        dae.initial[k].node = map(dae, dae.initial[k].node);
+    }
+    for k in 0..dae.initial_discrete.len() {
+        dae.initial_discrete[k].1 = map(dae, dae.initial_discrete[k].1);
+    }
+    for k in 0..dae.parameter_starts.len() {
+        dae.parameter_starts[k].1 = map(dae, dae.parameter_starts[k].1);
     }
     let starts = std::mem::take(&mut dae.default_starts);
     for (i, node) in starts {
@@ -260,7 +266,9 @@ fn symbol_values(dae: &Dae) -> Vec<f64> {
 /// Every node the run evaluates besides the residuals.
 fn all_roots(dae: &Dae) -> Vec<NodeId> {
     let mut roots = dae.residuals.clone();
-    roots.extend(dae.initial.iter().map(|i| i.0));
+    roots.extend(dae.initial.iter().map(|i| i.node));
+    roots.extend(dae.initial_discrete.iter().map(|d| d.1));
+    roots.extend(dae.parameter_starts.iter().map(|d| d.1));
     roots.extend(dae.default_starts.iter().map(|d| d.1));
     for clause in &dae.whens {
         for (cond, actions) in &clause.branches {

@@ -1,11 +1,15 @@
 //! Initialisation: a consistent `(y, y')` at the start time.
 //!
-//! Unknowns are all of `y` and the derivatives of its differential entries. Equations are
-//! the DAE residuals, the initial conditions (initial equations and `fixed = true` start
-//! values) and, where those leave degrees of freedom, the start values of states (chosen
-//! by a matching that keeps the user's conditions first). Newton's method with a
-//! backtracking line search solves the system, with relations re-evaluated until they
-//! agree with the solution (event iteration at the start).
+//! Unknowns are all of `y`, the derivatives of its differential entries and the Real
+//! parameters computed at initialisation (`fixed = false`). Equations are the DAE
+//! residuals, the initial conditions (initial equations and algorithms, `fixed = true`
+//! start values, bindings of parameters computed then) and, where those leave degrees of
+//! freedom, the start values of states (chosen by a matching that keeps the user's
+//! conditions first; a W202 warning names them). A user condition that the others
+//! already determine is dropped and checked after the solve: W203 if it holds, E302 if
+//! not. Newton's method with a backtracking line search solves the system (with a
+//! least-squares step where its matrix is singular), with relations re-evaluated until
+//! they agree with the solution (event iteration at the start).
 
 use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::expr::{JacobianTape, Leaf, NodeId, Tape};
@@ -22,8 +26,13 @@ pub struct InitProblem {
     spans: Vec<Span>,
     /// Differential entries of y, whose derivatives are unknowns too.
     diff: Vec<usize>,
+    /// The free parameters (`dae.free_parameters`) as columns after the derivatives,
+    /// with their slot among the system's known values (`None`: no tape reads it).
+    params: Vec<(usize, Option<usize>)>,
     tape: Tape,
     jac: JacobianTape,
+    /// ∂F/∂p of the DAE residuals for the free parameters (none without them).
+    param_jac: Option<JacobianTape>,
     /// The model uses `homotopy(...)`: continuation is possible.
     homotopy: bool,
     /// Column in the initial system of each entry of the DAE's Jacobian; `None` for
@@ -33,6 +42,17 @@ pub struct InitProblem {
     /// analysed once: every iteration has the same entries.
     pattern: Vec<(usize, usize)>,
     matrix: NewtonMatrix,
+    /// User conditions left out because the others already determine what they fix
+    /// (indices into `dae.initial`), their residual tape and Jacobian (to check them
+    /// after the solve), and the columns each involves.
+    dropped: Vec<usize>,
+    dropped_tape: Option<(Tape, JacobianTape)>,
+    dropped_support: Vec<Vec<usize>>,
+    /// The Newton row matched to each column, to name what a dropped condition
+    /// conflicts with.
+    column_row: Vec<Option<usize>>,
+    /// W202: the variables whose start values became initial conditions.
+    pub warnings: Vec<Diagnostic>,
 }
 
 impl InitProblem {
@@ -43,11 +63,12 @@ impl InitProblem {
     }
 }
 
-/// Choose the initial conditions: every user condition must add information; missing
-/// ones come from state start values.
+/// Choose the initial conditions: user conditions that add information, missing ones
+/// from state (and `fixed = false` parameter) start values.
 pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnostic>> {
     let n = dae.y.len();
     let diff: Vec<usize> = (0..n).filter(|i| dae.y[*i].differential).collect();
+    let np = dae.free_parameters.len();
     let mut col_of_leaf = std::collections::HashMap::new();
     for i in 0..n {
         col_of_leaf.insert(Leaf::Sym(dae.y_sym(i)), i);
@@ -55,7 +76,11 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
     for (k, &i) in diff.iter().enumerate() {
         col_of_leaf.insert(Leaf::Der(dae.y_sym(i)), n + k);
     }
-    let n_cols = n + diff.len();
+    let param_base = n + diff.len();
+    for (k, &v) in dae.free_parameters.iter().enumerate() {
+        col_of_leaf.insert(Leaf::Sym(dae.known_sym(v)), param_base + k);
+    }
+    let n_cols = param_base + np;
     let support_cols = |dae: &Dae, node: NodeId| -> Vec<usize> {
         let mut cols: Vec<usize> = dae
             .graph
@@ -67,11 +92,11 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
         cols.dedup();
         cols
     };
-    // The DAE rows look at algebraic unknowns and derivatives before states, so they
-    // take the columns the integration's matching gives them and leave the states to the
-    // initial conditions: otherwise each condition on a state needs an augmenting path
-    // through the whole model (quadratic on long chains).
-    let is_state = |c: usize| c < n && dae.y[c].differential;
+    // The DAE rows look at algebraic unknowns and derivatives before states (and free
+    // parameters), so they take the columns the integration's matching gives them and
+    // leave the states to the initial conditions: otherwise each condition on a state
+    // needs an augmenting path through the whole model (quadratic on long chains).
+    let is_state = |c: usize| c >= param_base || (c < n && dae.y[c].differential);
     let mut adj: Vec<Vec<usize>> = dae
         .residuals
         .iter()
@@ -82,10 +107,14 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
         })
         .collect();
     let n_user = dae.initial.len();
-    for (node, _, _) in &dae.initial {
+    for c in &dae.initial {
+        adj.push(support_cols(dae, c.node));
+    }
+    let n_default = dae.default_starts.len();
+    for (_, node) in &dae.default_starts {
         adj.push(support_cols(dae, *node));
     }
-    for (_, node) in &dae.default_starts {
+    for (_, node) in &dae.parameter_starts {
         adj.push(support_cols(dae, *node));
     }
     let (row_match, _) = matching_in_order(&adj, n_cols);
@@ -97,31 +126,58 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
         }
         return Err(vec![d]);
     }
-    let redundant: Vec<usize> = (0..n_user).filter(|k| row_match[n + k].is_none()).collect();
-    if !redundant.is_empty() {
-        let (_, label, span) = &dae.initial[redundant[0]];
-        let mut d = Diagnostic::new(Code::Initialization, format!("too many initial conditions: `{label}` fixes nothing the other conditions leave free (over-determined initialisation)")).at(*span);
-        for k in &redundant[1..] {
-            d = d.note(format!("also redundant: {}", dae.initial[*k].1));
-        }
-        return Err(vec![d.with_help("remove `fixed = true` or the initial equation for a variable that the model already determines (e.g. a position fixed by a constraint)")]);
-    }
+    // A user condition without a column of its own fixes nothing the others leave free:
+    // drop it from the Newton system, check it after the solve (W203 or E302).
+    let dropped: Vec<usize> = (0..n_user).filter(|k| row_match[n + k].is_none()).collect();
     let mut rows = Vec::new();
     let mut labels = Vec::new();
     let mut spans = Vec::new();
-    for (node, label, span) in &dae.initial {
-        rows.push(*node);
-        labels.push(label.clone());
-        spans.push(*span);
+    // Newton row of each matching row (DAE rows keep theirs; chosen conditions follow).
+    let mut newton_row: Vec<Option<usize>> = (0..n).map(Some).collect();
+    newton_row.resize(adj.len(), None);
+    for (k, c) in dae.initial.iter().enumerate() {
+        if row_match[n + k].is_some() {
+            rows.push(c.node);
+            labels.push(c.label.clone());
+            spans.push(c.span);
+            newton_row[n + k] = Some(n + rows.len() - 1);
+        }
     }
+    let mut from_start = Vec::new();
     for (k, (i, node)) in dae.default_starts.iter().enumerate() {
         if row_match[n + n_user + k].is_some() {
             rows.push(*node);
+            let var = &dae.model.variables[dae.y[*i].var];
             labels.push(format!(
                 "{} = its start value (no initial condition given)",
                 dae.y[*i].name
             ));
-            spans.push(dae.model.variables[dae.y[*i].var].span);
+            let span = var.spans.start.unwrap_or(var.span);
+            spans.push(span);
+            newton_row[n + n_user + k] = Some(n + rows.len() - 1);
+            let value = dae.y_start[*i];
+            from_start.push((
+                dae.y[*i].name.clone(),
+                value,
+                span,
+                var.spans.start.is_some(),
+            ));
+        }
+    }
+    for (k, (p, node)) in dae.parameter_starts.iter().enumerate() {
+        if row_match[n + n_user + n_default + k].is_some() {
+            rows.push(*node);
+            let v = dae.free_parameters[*p];
+            let var = &dae.model.variables[v];
+            labels.push(format!(
+                "{} = its start value (parameter with fixed = false and no initial condition)",
+                var.name
+            ));
+            let span = var.spans.start.unwrap_or(var.span);
+            spans.push(span);
+            newton_row[n + n_user + n_default + k] = Some(n + rows.len() - 1);
+            let value = dae.known_start.get(v).copied().unwrap_or(0.0);
+            from_start.push((var.name.clone(), value, span, var.spans.start.is_some()));
         }
     }
     if n + rows.len() != n_cols {
@@ -134,14 +190,43 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
             ),
         )]);
     }
+    let mut warnings = Vec::new();
+    if let Some(w) = under_specified(&from_start) {
+        warnings.push(w);
+    }
     let inputs = sys.compiled.inputs.clone();
-    let tape = Tape::compile(&dae.graph, &rows, &inputs)
-        .map_err(|e| vec![Diagnostic::new(Code::Initialization, e.to_string())])?;
+    let compile_err =
+        |e: crate::expr::ExprError| vec![Diagnostic::new(Code::Initialization, e.to_string())];
+    let tape = Tape::compile(&dae.graph, &rows, &inputs).map_err(compile_err)?;
     let mut wrt: Vec<Leaf> = (0..n).map(|i| Leaf::Sym(dae.y_sym(i))).collect();
     wrt.extend(diff.iter().map(|&i| Leaf::Der(dae.y_sym(i))));
-    let jac = JacobianTape::compile(&mut dae.graph, &rows, &wrt, &inputs)
-        .map_err(|e| vec![Diagnostic::new(Code::Initialization, e.to_string())])?;
-    let (dae_cols, pattern) = newton_pattern(&sys.compiled.jacobian.entries, &diff, n, &jac);
+    let param_leaves: Vec<Leaf> = dae
+        .free_parameters
+        .iter()
+        .map(|&v| Leaf::Sym(dae.known_sym(v)))
+        .collect();
+    wrt.extend(param_leaves.iter().copied());
+    let jac = JacobianTape::compile(&mut dae.graph, &rows, &wrt, &inputs).map_err(compile_err)?;
+    let param_jac = if np > 0 {
+        let residuals = dae.residuals.clone();
+        Some(
+            JacobianTape::compile(&mut dae.graph, &residuals, &param_leaves, &inputs)
+                .map_err(compile_err)?,
+        )
+    } else {
+        None
+    };
+    let (dae_cols, mut pattern) = newton_pattern(&sys.compiled.jacobian.entries, &diff, n, &jac);
+    if let Some(pj) = &param_jac {
+        // Between the DAE's own entries and the initial conditions' (see `jacobian`).
+        let at = pattern.len() - jac.entries.len();
+        let extra: Vec<(usize, usize)> = pj
+            .entries
+            .iter()
+            .map(|&(r, c)| (r, param_base + c))
+            .collect();
+        pattern.splice(at..at, extra);
+    }
     let matrix = NewtonMatrix::new(n_cols, &pattern, LinearPath::Auto)
         .map_err(|e| vec![Diagnostic::new(Code::Initialization, e)])?;
     let homotopy = dae
@@ -149,17 +234,83 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
         .reachable(&dae.residuals)
         .into_iter()
         .any(|n| matches!(dae.graph.node(n), crate::expr::Node::Homotopy(..)));
+    let dropped_tape = if dropped.is_empty() {
+        None
+    } else {
+        let nodes: Vec<NodeId> = dropped.iter().map(|&k| dae.initial[k].node).collect();
+        let t = Tape::compile(&dae.graph, &nodes, &inputs).map_err(compile_err)?;
+        let j =
+            JacobianTape::compile(&mut dae.graph, &nodes, &wrt, &inputs).map_err(compile_err)?;
+        Some((t, j))
+    };
+    let dropped_support = dropped.iter().map(|&k| adj[n + k].clone()).collect();
+    let mut column_row = vec![None; n_cols];
+    for (r, c) in row_match.iter().enumerate() {
+        if let (Some(c), Some(row)) = (c, newton_row[r]) {
+            column_row[*c] = Some(row);
+        }
+    }
+    let params = dae
+        .free_parameters
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| {
+            let slot = sys.compiled.known_vars.iter().position(|x| *x == v);
+            (k, slot)
+        })
+        .collect();
     Ok(InitProblem {
         homotopy,
         labels,
         spans,
         diff,
+        params,
         tape,
         jac,
+        param_jac,
         dae_cols,
         pattern,
         matrix,
+        dropped,
+        dropped_tape,
+        dropped_support,
+        column_row,
+        warnings,
     })
+}
+
+/// W202 naming the variables whose start values were taken as initial conditions
+/// (name, value, span of the start modifier or the declaration, whether a start was
+/// given), as Dymola and OpenModelica report an under-specified initialisation.
+fn under_specified(from_start: &[(String, f64, Span, bool)]) -> Option<Diagnostic> {
+    let ((first, _, span, _), rest) = from_start.split_first()?;
+    let shown: Vec<String> = from_start
+        .iter()
+        .take(12)
+        .map(|(name, value, _, given)| {
+            let how = if *given { "start" } else { "default start" };
+            format!("`{name}` = {} ({how})", crate::flat::format_real(*value))
+        })
+        .collect();
+    let more = if from_start.len() > 12 {
+        format!(", and {} more", from_start.len() - 12)
+    } else {
+        String::new()
+    };
+    let mut d = Diagnostic::new(
+        Code::InitialUnderSpecified,
+        format!(
+            "the initial conditions are not fully specified: {} variable(s) start from their start values: {}{more}",
+            from_start.len(),
+            shown.join(", ")
+        ),
+    )
+    .at(*span)
+    .label(format!("`{first}` starts from this value"));
+    for (name, _, span, _) in rest.iter().take(7) {
+        d = d.also(*span, format!("`{name}` starts from this value"));
+    }
+    Some(d.with_help("add `fixed = true` to these start values, or initial equations, to make the choice explicit (and silence this warning)"))
 }
 
 /// The columns of the DAE's Jacobian entries in the initial system (`y`, then `y'` of the
@@ -205,13 +356,16 @@ pub fn solve(
     y: &mut [f64],
     yp: &mut [f64],
 ) -> Result<(), Vec<Diagnostic>> {
-    let (y0, yp0) = (y.to_vec(), yp.to_vec());
+    let (y0, yp0, p0) = (y.to_vec(), yp.to_vec(), parameter_values(problem, sys));
     let first = newton(problem, dae, sys, t0, y, yp);
     if first.is_ok() || !problem.homotopy {
         return first;
     }
     y.copy_from_slice(&y0);
     yp.copy_from_slice(&yp0);
+    for (k, p) in p0.iter().enumerate() {
+        set_parameter(problem, sys, k, *p);
+    }
     match continuation(problem, dae, sys, t0, y, yp) {
         Ok(()) => Ok(()),
         Err(mut e) => {
@@ -223,6 +377,102 @@ pub fn solve(
             }
             Err(e)
         }
+    }
+}
+
+/// The user conditions dropped as redundant, at the solved point: a W203 warning for
+/// each that holds there (to 1e-8 of its terms' size), E302 for those that do not.
+pub fn check_dropped(
+    problem: &InitProblem,
+    dae: &Dae,
+    sys: &mut System,
+    t0: f64,
+    y: &[f64],
+    yp: &[f64],
+) -> Result<Vec<Diagnostic>, Vec<Diagnostic>> {
+    let Some((tape, jac)) = &problem.dropped_tape else {
+        return Ok(Vec::new());
+    };
+    let n = y.len();
+    let param_base = n + problem.diff.len();
+    let inputs = sys.inputs_for(y, yp).to_vec();
+    let opts = sys.eval_options();
+    let mut scratch = Vec::new();
+    let mut r = vec![0.0; problem.dropped.len()];
+    let _ = tape.eval_with(&inputs, t0, &opts, &mut r, &mut scratch);
+    let mut jv = vec![0.0; jac.entries.len()];
+    let _ = jac
+        .tape
+        .eval_with(&inputs, t0, &opts, &mut jv, &mut scratch);
+    let p = parameter_values(problem, sys);
+    let value = |c: usize| {
+        if c < n {
+            y[c]
+        } else if c < param_base {
+            problem.diff.get(c - n).map_or(0.0, |&i| yp[i])
+        } else {
+            p.get(c - param_base).copied().unwrap_or(0.0)
+        }
+    };
+    // The size of each row's terms: Σ |∂r/∂x| (1 + |x|).
+    let mut size = vec![0.0f64; r.len()];
+    for (&(row, c), d) in jac.entries.iter().zip(&jv) {
+        size[row] += d.abs() * (1.0 + value(c).abs());
+    }
+    let mut warnings = Vec::new();
+    let mut errors = Vec::new();
+    for (k, &c) in problem.dropped.iter().enumerate() {
+        let cond = &dae.initial[c];
+        let holds = r[k].is_finite() && r[k].abs() <= 1e-8 * size[k].max(1e-300);
+        let what = "is redundant: the equations and the other initial conditions already determine what it fixes";
+        let mut d = if holds {
+            Diagnostic::new(
+                Code::InitialOverSpecified,
+                format!("the initial conditions are over-specified: `{}` {what}; it agrees with them and was dropped", cond.label),
+            )
+            .at(cond.span)
+            .label("redundant initial condition")
+        } else {
+            let mut d = Diagnostic::new(
+                Code::Initialization,
+                format!("the initial conditions are over-specified and disagree: `{}` {what}, and it does not hold at the initial point they give (residual {:.6e})", cond.label, r[k]),
+            )
+            .at(cond.span)
+            .label("conflicting initial condition");
+            if let Some((v, start)) = cond.fixed {
+                d = d.note(format!(
+                    "they give `{}` = {}",
+                    dae.model.variables[v].name,
+                    crate::flat::format_real(start + r[k])
+                ));
+            }
+            d
+        };
+        // The rows that determine the unknowns it involves (its columns' matches), the
+        // user's conditions first.
+        let mut related: Vec<usize> = problem.dropped_support[k]
+            .iter()
+            .filter_map(|&c| problem.column_row.get(c).copied().flatten())
+            .collect();
+        related.sort_by_key(|&row| (row < n, row));
+        related.dedup();
+        for (j, &row) in related.iter().take(5).enumerate() {
+            let (text, span) = row_origin(problem, dae, row);
+            if let (Some(span), true) = (span, j < 3) {
+                d = d.also(span, "this already determines it");
+            }
+            d = d.note(format!("determined by: {text}"));
+        }
+        if holds {
+            warnings.push(d.with_help("remove this `fixed = true` or initial equation: the model already determines the value"));
+        } else {
+            errors.push(d.with_help("remove this `fixed = true` or initial equation (the model already determines the value), or change it to agree with the others"));
+        }
+    }
+    if errors.is_empty() {
+        Ok(warnings)
+    } else {
+        Err(errors)
     }
 }
 
@@ -240,7 +490,7 @@ fn continuation(
     let (mut lambda, mut step) = (0.0f64, 0.1f64);
     while lambda < 1.0 {
         let next = (lambda + step).min(1.0);
-        let (ys, yps) = (y.to_vec(), yp.to_vec());
+        let (ys, yps, ps) = (y.to_vec(), yp.to_vec(), parameter_values(problem, sys));
         sys.frozen.lambda = Some(next);
         match newton(problem, dae, sys, t0, y, yp) {
             Ok(()) => {
@@ -250,6 +500,9 @@ fn continuation(
             Err(e) => {
                 y.copy_from_slice(&ys);
                 yp.copy_from_slice(&yps);
+                for (k, p) in ps.iter().enumerate() {
+                    set_parameter(problem, sys, k, *p);
+                }
                 step *= 0.5;
                 if step < 1e-6 {
                     let mut e = e;
@@ -277,7 +530,8 @@ fn newton(
     yp: &mut [f64],
 ) -> Result<(), Vec<Diagnostic>> {
     let n = y.len();
-    let m = n + problem.diff.len();
+    let param_base = n + problem.diff.len();
+    let m = param_base + problem.params.len();
     let mut g = vec![0.0; m];
     let mut scratch = Vec::new();
     let eval = |sys: &mut System,
@@ -393,6 +647,7 @@ fn newton(
                 }
             }
         }
+        let p_now = parameter_values(problem, sys);
         step_small = (0..n)
             .map(|i| step[i].abs() / (1.0 + y[i].abs()))
             .chain(
@@ -401,6 +656,12 @@ fn newton(
                     .iter()
                     .enumerate()
                     .map(|(k, &i)| step[n + k].abs() / (1.0 + yp[i].abs())),
+            )
+            .chain(
+                p_now
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| step[param_base + k].abs() / (1.0 + p.abs())),
             )
             .fold(0.0f64, f64::max)
             <= 1e-10;
@@ -419,12 +680,13 @@ fn newton(
         // least-squares step, on its 2-norm, which that step is a descent direction of).
         // A Newton step that finds no descent (a nearly singular matrix gives a huge,
         // useless step) is replaced by the least-squares step once.
-        let (y0, yp0) = (y.to_vec(), yp.to_vec());
+        let (y0, yp0, p0) = (y.to_vec(), yp.to_vec(), p_now);
         let (f0, f2) = (f, norm2(&g));
         let mut accepted = false;
         for attempt in 0..2 {
             if attempt == 1 {
-                if deficiency.is_some() || m > LEAST_SQUARES_MAX {
+                // Not where the Newton step is merely at rounding (accepted below).
+                if deficiency.is_some() || m > LEAST_SQUARES_MAX || f0 <= 1e-8 * scale {
                     break;
                 }
                 for (s, gi) in step.iter_mut().zip(&g0) {
@@ -442,6 +704,9 @@ fn newton(
                 }
                 for (k, &i) in problem.diff.iter().enumerate() {
                     yp[i] = yp0[i] + alpha * step[n + k];
+                }
+                for (k, p) in p0.iter().enumerate() {
+                    set_parameter(problem, sys, k, p + alpha * step[param_base + k]);
                 }
                 if eval(sys, y, yp, &mut g, &mut scratch).is_ok() {
                     let f_new = norm(&g);
@@ -468,6 +733,9 @@ fn newton(
         if !accepted {
             y.copy_from_slice(&y0);
             yp.copy_from_slice(&yp0);
+            for (k, p) in p0.iter().enumerate() {
+                set_parameter(problem, sys, k, *p);
+            }
             let _ = eval(sys, y, yp, &mut g, &mut scratch);
             if norm(&g) <= 1e-8 * scale {
                 return Ok(()); // as good as floating point allows
@@ -523,8 +791,34 @@ fn jacobian(
         .iter()
         .zip(&problem.dae_cols)
         .filter_map(|(v, c)| c.map(|_| *v));
-    jm.assemble(dae_vals.chain(iv.iter().copied()));
+    let mut pv = Vec::new();
+    if let Some(pj) = &problem.param_jac {
+        pv = vec![0.0; pj.entries.len()];
+        pj.tape
+            .eval_with(&inputs, t0, &opts, &mut pv, scratch)
+            .map_err(|e| e.to_string())?;
+    }
+    jm.assemble(dae_vals.chain(pv).chain(iv.iter().copied()));
     Ok(())
+}
+
+/// Current values of the free parameters (in `dae.free_parameters` order).
+fn parameter_values(problem: &InitProblem, sys: &System) -> Vec<f64> {
+    problem
+        .params
+        .iter()
+        .map(|(_, slot)| {
+            slot.and_then(|s| sys.known().get(s).copied())
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
+
+/// Set free parameter `k` (a known value of the system).
+fn set_parameter(problem: &InitProblem, sys: &mut System, k: usize, value: f64) {
+    if let Some((_, Some(slot))) = problem.params.get(k) {
+        sys.set_known(*slot, value);
+    }
 }
 
 /// Text and source span of row `r` of the initial system: a DAE residual, then the
@@ -545,13 +839,19 @@ fn row_origin(problem: &InitProblem, dae: &Dae, r: usize) -> (String, Option<Spa
 /// differential entries.
 fn column_name(problem: &InitProblem, dae: &Dae, c: usize) -> String {
     let n = dae.y.len();
+    let param_base = n + problem.diff.len();
     if c < n {
         dae.y[c].name.clone()
-    } else {
+    } else if c < param_base {
         problem
             .diff
             .get(c - n)
             .map(|&i| format!("der({})", dae.y[i].name))
+            .unwrap_or_default()
+    } else {
+        dae.free_parameters
+            .get(c - param_base)
+            .map(|&v| dae.model.variables[v].name.clone())
             .unwrap_or_default()
     }
 }

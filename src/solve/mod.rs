@@ -3,6 +3,7 @@ pub mod eliminate;
 pub mod functions;
 pub mod ida;
 pub mod init;
+pub mod initial_algorithm;
 pub mod inline;
 pub mod runtime;
 pub mod sample;

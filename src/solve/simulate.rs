@@ -80,6 +80,9 @@ pub struct Simulation {
     pub dae: Dae,
     /// The state after initialisation, then after the last completed run.
     pub last_state: Option<OperatingState>,
+    /// Warnings of the last initialisation (W202 start values taken as initial
+    /// conditions, W203 redundant ones dropped); `run` reports them with its own.
+    pub init_warnings: Vec<Diagnostic>,
     init: init::InitProblem,
     sys: Option<System>,
     when_nodes: Vec<(usize, usize)>,
@@ -95,6 +98,7 @@ const CHECKS: &str = "checks";
 const DISCRETE: &str = "discrete";
 const OUTPUTS: &str = "outputs";
 const INITIAL: &str = "initial";
+const INITIAL_DISCRETE: &str = "initial-discrete";
 
 impl Simulation {
     /// Build and compile a flat model, with the explicit algebraic unknowns eliminated
@@ -130,8 +134,10 @@ impl Simulation {
         let checks: Vec<NodeId> = dae.checks.iter().map(|c| c.condition).collect();
         let discrete: Vec<NodeId> = dae.discrete_defs.iter().map(|d| d.1).collect();
         let outputs: Vec<NodeId> = dae.outputs.iter().map(|o| o.1).collect();
-        let mut initial: Vec<NodeId> = dae.initial.iter().map(|i| i.0).collect();
+        let mut initial: Vec<NodeId> = dae.initial.iter().map(|i| i.node).collect();
         initial.extend(dae.default_starts.iter().map(|d| d.1));
+        initial.extend(dae.parameter_starts.iter().map(|d| d.1));
+        let initial_discrete: Vec<NodeId> = dae.initial_discrete.iter().map(|d| d.1).collect();
         let extra = vec![
             (WHEN, conds),
             (ACTIONS, action_nodes.clone()),
@@ -139,6 +145,7 @@ impl Simulation {
             (DISCRETE, discrete),
             (OUTPUTS, outputs.clone()),
             (INITIAL, initial),
+            (INITIAL_DISCRETE, initial_discrete),
             (
                 super::runtime::DEFINITIONS,
                 dae.definitions.iter().map(|d| d.0).collect(),
@@ -179,6 +186,7 @@ impl Simulation {
         crate::timing::record("init-setup", start);
         Ok(Simulation {
             last_state: None,
+            init_warnings: Vec::new(),
             n_outputs: outputs.len(),
             dae,
             init,
@@ -208,11 +216,15 @@ impl Simulation {
             if let Err(e) = init::solve(&self.init, &self.dae, sys, t0, &mut y, &mut yp) {
                 return Err(self.definition_failure(sys, t0, &y, &yp).unwrap_or(e));
             }
-            self.update_discrete(sys, t0, &y, &yp);
+            // Discrete values set at initialisation (initial algorithms and equations),
+            // in order, then the discrete definitions; the continuous system again if
+            // any of them changed.
+            let assigned = self.update_initial_discrete(sys, t0, &y, &yp);
+            let defined = self.update_discrete(sys, t0, &y, &yp);
             let now = sys
                 .relations_live(t0, &y, &yp)
                 .unwrap_or_else(|_| held.clone());
-            if now == held && last_held.as_ref() == Some(&now) {
+            if now == held && last_held.as_ref() == Some(&now) && !assigned && !defined {
                 break;
             }
             sys.frozen.held = now.clone();
@@ -221,6 +233,11 @@ impl Simulation {
         if let Some(e) = self.definition_failure(sys, t0, &y, &yp) {
             return Err(e);
         }
+        let mut warnings = self.init.warnings.clone();
+        warnings.extend(init::check_dropped(
+            &self.init, &self.dae, sys, t0, &y, &yp,
+        )?);
+        self.init_warnings = warnings;
         sys.frozen.initial = false;
         self.set_pre(sys, &y);
         self.last_state = Some(OperatingState::capture(sys, t0, &y, &yp));
@@ -342,9 +359,10 @@ impl Simulation {
         let mut when_prev = self.when_values(&mut sys, t0, &y, &yp);
         sink.header(&self.output_names()).map_err(|d| vec![d])?;
         let mut stats = RunStats {
-            states: self.dae.y.iter().filter(|e| e.differential).count(),
-            unknowns: n,
+            states: self.dae.visible_states().len(),
+            unknowns: (0..n).filter(|&i| !self.dae.is_hidden(i)).count(),
             index: self.dae.index,
+            warnings: self.init_warnings.clone(),
             ..RunStats::default()
         };
 
@@ -579,6 +597,19 @@ impl Simulation {
         let mut out = vec![0.0; self.when_nodes.len()];
         let _ = sys.eval_extra(WHEN, t, y, yp, &mut out);
         out.iter().map(|v| *v != 0.0).collect()
+    }
+
+    /// Discrete values assigned at initialisation, in order (each sees the ones before
+    /// it: they are evaluated one at a time). True if any changed.
+    fn update_initial_discrete(&self, sys: &mut System, t: f64, y: &[f64], yp: &[f64]) -> bool {
+        let k = self.dae.initial_discrete.len();
+        let mut changed = false;
+        for (i, (v, _)) in self.dae.initial_discrete.iter().enumerate() {
+            let mut out = vec![0.0; k];
+            let _ = sys.eval_extra(INITIAL_DISCRETE, t, y, yp, &mut out);
+            changed |= set_known(sys, *v, out[i]);
+        }
+        changed
     }
 
     /// Discrete variables defined by equations: evaluate in order (a few passes for
