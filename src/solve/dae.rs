@@ -39,6 +39,10 @@ pub struct YEntry {
     pub differential: bool,
     /// The entry's name: `x`, `der(x)`, `der(der(x))`.
     pub name: String,
+    /// The variable whose `start` is this entry's start value: `var` itself, or for a
+    /// derivative named after a velocity variable (`w = der(phi)`), that variable.
+    /// `None` for other derivatives, which start at 0.
+    pub start_var: Option<VarId>,
 }
 
 /// A `when` clause with its compiled pieces as graph nodes.
@@ -470,9 +474,10 @@ impl Dae {
             }
             let var = split.unknowns[u];
             let differential = st.der_of[j].is_some_and(|d| !selection.dummy[d]);
-            let name = match (k, velocity_names.get(&var)) {
-                (1, Some(&v)) => m.variables[v].name.clone(),
-                _ => derivative_name(&m.variables[var].name, k),
+            let (name, start_var) = match (k, velocity_names.get(&var)) {
+                (0, _) => (m.variables[var].name.clone(), Some(var)),
+                (1, Some(&v)) => (m.variables[v].name.clone(), Some(v)),
+                _ => (derivative_name(&m.variables[var].name, k), None),
             };
             y_of_node[j] = Some(y.len());
             y.push(YEntry {
@@ -480,6 +485,7 @@ impl Dae {
                 order: k,
                 differential,
                 name,
+                start_var,
             });
         }
         let y_base = lay.n_nodes + n_vars as u32;
@@ -575,9 +581,17 @@ impl Dae {
                     }
                     let l = flat_to_y(&mut g, lhs, origin.span)?;
                     let r = flat_to_y(&mut g, rhs, origin.span)?;
+                    // The fixed start of an eliminated alias (see `structure::alias`).
+                    let label = match origin
+                        .context
+                        .strip_prefix(structure::alias::FIXED_START_OF)
+                    {
+                        Some(name) => format!("{name} = {} (fixed start)", m.show(rhs)),
+                        None => m.equation_text(eq, "").trim().to_string(),
+                    };
                     initial.push(InitialCondition {
                         node: g.sub(l, r),
-                        label: m.equation_text(eq, "").trim().to_string(),
+                        label,
                         span: origin.span,
                         fixed: None,
                     });
@@ -646,20 +660,14 @@ impl Dae {
         let mut default_starts = Vec::new();
         let mut order: Vec<usize> = (0..y.len()).filter(|i| y[*i].differential).collect();
         order.sort_by_key(|&i| {
-            let v = &m.variables[y[i].var];
-            (
-                std::cmp::Reverse(i32::from(v.start.is_some())),
-                y[i].order,
-                i,
-            )
+            let given = y[i]
+                .start_var
+                .is_some_and(|v| m.variables[v].start.is_some());
+            (std::cmp::Reverse(i32::from(given)), y[i].order, i)
         });
         for i in order {
             let ys = g.sym(Sym(y_base + i as u32));
-            let sv = if y[i].order == 0 {
-                values[y[i].var]
-            } else {
-                0.0
-            };
+            let sv = y[i].start_var.map_or(0.0, |v| values[v]);
             let s = g.constant(sv);
             default_starts.push((i, g.sub(ys, s)));
         }
@@ -751,7 +759,7 @@ impl Dae {
 
         let y_start: Vec<f64> = y
             .iter()
-            .map(|e| if e.order == 0 { values[e.var] } else { 0.0 })
+            .map(|e| e.start_var.map_or(0.0, |v| values[v]))
             .collect();
         let index = st.eq_origin.iter().map(|(_, t)| *t).max().unwrap_or(0) + 1;
         crate::timing::record("dae", start);

@@ -147,7 +147,7 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
     for (k, (i, node)) in dae.default_starts.iter().enumerate() {
         if row_match[n + n_user + k].is_some() {
             rows.push(*node);
-            let var = &dae.model.variables[dae.y[*i].var];
+            let var = &dae.model.variables[dae.y[*i].start_var.unwrap_or(dae.y[*i].var)];
             labels.push(format!(
                 "{} = its start value (no initial condition given)",
                 dae.y[*i].name
@@ -156,12 +156,8 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
             spans.push(span);
             newton_row[n + n_user + k] = Some(n + rows.len() - 1);
             let value = dae.y_start[*i];
-            from_start.push((
-                dae.y[*i].name.clone(),
-                value,
-                span,
-                var.spans.start.is_some(),
-            ));
+            let given = dae.y[*i].start_var.is_some() && var.start.is_some();
+            from_start.push((dae.y[*i].name.clone(), value, span, given));
         }
     }
     for (k, (p, node)) in dae.parameter_starts.iter().enumerate() {
@@ -177,7 +173,7 @@ pub fn prepare(dae: &mut Dae, sys: &System) -> Result<InitProblem, Vec<Diagnosti
             spans.push(span);
             newton_row[n + n_user + n_default + k] = Some(n + rows.len() - 1);
             let value = dae.known_start.get(v).copied().unwrap_or(0.0);
-            from_start.push((var.name.clone(), value, span, var.spans.start.is_some()));
+            from_start.push((var.name.clone(), value, span, var.start.is_some()));
         }
     }
     if n + rows.len() != n_cols {

@@ -208,6 +208,9 @@ impl Simulation {
         let mut y = self.dae.y_start.clone();
         let mut yp = vec![0.0; n];
         let mut last_held: Option<Vec<bool>> = None;
+        // Values assigned at initialisation from parameters and time alone (most are)
+        // are right before the first solve; the rest are corrected in the loop.
+        self.update_initial_discrete(sys, t0, &y, &yp);
         for _ in 0..20 {
             let held = sys
                 .relations_live(t0, &y, &yp)

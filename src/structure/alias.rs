@@ -84,7 +84,25 @@ pub fn eliminate_aliases(m: &FlatModel) -> Aliased {
     }
     let mut model = m.clone();
     model.equations = keep;
-    inherit_starts(&mut model.variables, &uf, &known_of_root);
+    let inherited = inherit_starts(&mut model.variables, &uf, &known_of_root);
+    // A fixed start of an eliminated alias that its representative did not take is still
+    // an initial condition: as an initial equation `v = start` (on the representative
+    // after substitution), so a redundant one is checked (W203, or E302 if it disagrees)
+    // instead of vanishing.
+    for (v, var) in m.variables.iter().enumerate() {
+        if subst[v].is_none() || inherited[v] || var.fixed != Some(true) {
+            continue;
+        }
+        let Some(start) = &var.start else { continue };
+        model.initial_equations.push(Equation::Equal {
+            lhs: Expr::Var(v),
+            rhs: start.clone(),
+            origin: crate::flat::Origin {
+                span: var.spans.fixed.or(var.spans.start).unwrap_or(var.span),
+                context: format!("{FIXED_START_OF}{}", var.name),
+            },
+        });
+    }
     substitute_model(&mut model, &subst);
     Aliased { model, eliminated }
 }
@@ -369,8 +387,19 @@ impl SignedUnionFind {
     }
 }
 
-/// A representative without a start value takes one from an alias that has it.
-fn inherit_starts(vars: &mut [Variable], uf: &SignedUnionFind, known: &[Option<Expr>]) {
+/// The origin context of the initial equation that keeps an eliminated alias's fixed
+/// start, followed by the alias's name (so messages can show it as a fixed start).
+pub const FIXED_START_OF: &str = "fixed start of ";
+
+/// A representative without a start value takes one from an alias that has it. Returns
+/// which variables gave theirs.
+fn inherit_starts(
+    vars: &mut [Variable],
+    uf: &SignedUnionFind,
+    known: &[Option<Expr>],
+) -> Vec<bool> {
+    let mut gave = vec![false; vars.len()];
+    let mut giver: Vec<Option<usize>> = vec![None; vars.len()];
     for v in 0..vars.len() {
         let root = uf.parent[v];
         if root == v || known[root].is_some() {
@@ -383,9 +412,18 @@ fn inherit_starts(vars: &mut [Variable], uf: &SignedUnionFind, known: &[Option<E
             vars[root].start = start;
             if vars[v].fixed.is_some() {
                 vars[root].fixed = vars[v].fixed;
+                // The representative now points at the alias's modifiers.
+                vars[root].spans.fixed = vars[v].spans.fixed;
             }
+            vars[root].spans.start = vars[v].spans.start;
+            // An earlier alias's fixed start it replaces is no longer carried.
+            if let Some(old) = giver[root].replace(v) {
+                gave[old] = false;
+            }
+            gave[v] = vars[v].fixed == Some(true);
         }
     }
+    gave
 }
 
 /// Replace eliminated variables everywhere in the model.
