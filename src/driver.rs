@@ -230,13 +230,8 @@ fn choose_model(
             }
         };
     }
-    let mut models = all_models(lib, classes, false);
-    if models.is_empty() {
-        // Only partial models: choose one so that flattening says why it cannot run.
-        models = all_models(lib, classes, true);
-    }
-    match models.last() {
-        Some(m) => Ok(*m),
+    match default_model(lib, classes) {
+        Some(m) => Ok(m),
         None => Err(vec![Diagnostic::new(
             Code::NoModel,
             "the file defines no model",
@@ -247,21 +242,47 @@ fn choose_model(
     }
 }
 
-/// Models and blocks of the file (non-partial unless `partial`), depth first in source
-/// order.
+/// The model a file stands for without `--model`: its last top-level model or block;
+/// for a file of packages, the only (else the last) model inside them. Classes nested
+/// in a model are its parts, never the default. Non-partial models first; a file with
+/// only partial ones gets one, so that flattening says why it cannot run.
+fn default_model(lib: &mut Library, classes: &[ClassId]) -> Option<ClassId> {
+    for partial in [false, true] {
+        let top: Vec<ClassId> = classes
+            .iter()
+            .copied()
+            .filter(|c| is_model(lib, *c, partial))
+            .collect();
+        if let Some(m) = top.last() {
+            return Some(*m);
+        }
+        let inside = all_models(lib, classes, partial);
+        if let Some(m) = inside.last() {
+            return Some(*m);
+        }
+    }
+    None
+}
+
+fn is_model(lib: &Library, c: ClassId, partial: bool) -> bool {
+    let def = &lib.get(c).def;
+    matches!(def.kind, ClassKind::Model | ClassKind::Block) && def.partial == partial
+}
+
+/// Models and blocks of the file's packages (non-partial unless `partial`), depth first
+/// in source order; the search enters packages only, not models.
 fn all_models(lib: &mut Library, classes: &[ClassId], partial: bool) -> Vec<ClassId> {
     let mut out = Vec::new();
     let mut todo: Vec<ClassId> = classes.iter().rev().copied().collect();
     while let Some(c) = todo.pop() {
-        let def = lib.get(c).def.clone();
-        if matches!(def.kind, ClassKind::Model | ClassKind::Block) && def.partial == partial {
+        if is_model(lib, c, partial) {
             out.push(c);
         }
-        if def.kind == ClassKind::Package || !def.nested_classes().collect::<Vec<_>>().is_empty() {
+        if lib.get(c).def.kind == ClassKind::Package {
             let names = lib.child_names(c);
             let mut kids = Vec::new();
-            for n in names {
-                if let Some(k) = lib.local_class(c, &n) {
+            for n in names.iter() {
+                if let Some(k) = lib.local_class(c, n) {
                     kids.push(k);
                 }
             }

@@ -30,6 +30,11 @@ pub struct ClassNode {
     dir: Option<PathBuf>,
     /// Children already looked up (found or not).
     children: HashMap<String, Option<ClassId>>,
+    /// The names of its nested classes (body and folder), listed once: "did you mean"
+    /// suggestions list them at every failed lookup.
+    child_names: Option<Rc<Vec<String>>>,
+    /// Its resolved `extends` bases, once every base resolved without a guarded cycle.
+    bases: Option<Rc<Vec<ClassId>>>,
 }
 
 /// A root of the search path: either a folder of packages or one package folder.
@@ -53,6 +58,19 @@ pub struct Library {
     package_dirs: Vec<(String, PathBuf)>,
     /// Diagnostics from lazily loaded files (parse errors in library files).
     pub load_errors: Vec<Diagnostic>,
+    /// Classes whose `extends` bases are being resolved (innermost last): resolving a
+    /// base name can need the inherited members of an enclosing class, whose bases lead
+    /// back here (`model A extends B; model B extends C; end B; end A;` with `C` outside
+    /// A). Such a re-entry sees no inherited members (spec 5.6.1: the lookup of a base
+    /// name does not use the elements that extends clause brings), instead of recursing
+    /// until the depth limit with a branching factor per level.
+    resolving_bases: Vec<ClassId>,
+    /// The lowest `resolving_bases` position a guarded re-entry hit while the current
+    /// resolution ran: a result that depended on an outer class's unfinished bases is
+    /// not cached.
+    lowest_guard_hit: usize,
+    /// Entries of each root folder, listed once (for "did you mean" suggestions).
+    root_entries: Option<Rc<Vec<String>>>,
 }
 
 /// What a name resolved to in lexical lookup.
@@ -89,6 +107,7 @@ impl Library {
         } else {
             self.roots.push(Root::Folder(dir.to_path_buf()));
         }
+        self.root_entries = None;
     }
 
     /// Load a user file; its classes become top-level (or children of their `within`
@@ -117,6 +136,7 @@ impl Library {
                         root = root.parent().map(Path::to_path_buf).unwrap_or(root);
                     }
                     self.roots.insert(0, Root::Folder(root));
+                    self.root_entries = None;
                     let mut parts = within;
                     parts.push(name);
                     return match self.lookup_in(None, true, &parts, 0) {
@@ -266,6 +286,8 @@ impl Library {
             def: Rc::new(def),
             dir,
             children: HashMap::new(),
+            child_names: None,
+            bases: None,
         });
         id
     }
@@ -433,8 +455,17 @@ impl Library {
     }
 
     /// Names of the nested classes of a class (body and folder), in `package.order` order
-    /// when there is one.
-    pub fn child_names(&self, id: ClassId) -> Vec<String> {
+    /// when there is one. The folder is listed once per class.
+    pub fn child_names(&mut self, id: ClassId) -> Rc<Vec<String>> {
+        if let Some(names) = &self.classes[id.0 as usize].child_names {
+            return names.clone();
+        }
+        let names = Rc::new(self.list_child_names(id));
+        self.classes[id.0 as usize].child_names = Some(names.clone());
+        names
+    }
+
+    fn list_child_names(&self, id: ClassId) -> Vec<String> {
         let node = &self.classes[id.0 as usize];
         let mut names: Vec<String> = node
             .def
@@ -507,7 +538,7 @@ impl Library {
         if let Some(base) = self.short_base(id, depth) {
             return self.member_class(base, name, depth + 1);
         }
-        for base in self.extends_bases(id, depth) {
+        for &base in self.extends_bases(id, depth).iter() {
             if let Some(c) = self.member_class(base, name, depth + 1) {
                 return Some(c);
             }
@@ -516,19 +547,41 @@ impl Library {
     }
 
     /// The resolved base classes of a long class's `extends` clauses (unresolvable ones
-    /// are skipped here; the flattener reports them).
-    pub fn extends_bases(&mut self, id: ClassId, depth: usize) -> Vec<ClassId> {
+    /// are skipped here; the flattener reports them). Resolved once per class; a class
+    /// whose bases are being resolved further up the call chain has none here (see
+    /// `resolving_bases`).
+    pub fn extends_bases(&mut self, id: ClassId, depth: usize) -> Rc<Vec<ClassId>> {
+        if let Some(b) = &self.classes[id.0 as usize].bases {
+            return b.clone();
+        }
+        if let Some(at) = self.resolving_bases.iter().position(|c| *c == id) {
+            self.lowest_guard_hit = self.lowest_guard_hit.min(at);
+            return Rc::new(Vec::new());
+        }
+        let position = self.resolving_bases.len();
+        self.resolving_bases.push(id);
+        let outer_hit = std::mem::replace(&mut self.lowest_guard_hit, usize::MAX);
         let def = self.classes[id.0 as usize].def.clone();
         let mut out = Vec::new();
+        let mut complete = true;
         for (_, e) in def.elements() {
             if let Element::Extends(ext) = e {
                 // Base names are looked up without this class's own inherited members.
-                if let Ok(b) = self.lookup_class_local_first(id, &ext.base, depth + 1) {
-                    if b != id {
-                        out.push(b);
-                    }
+                match self.lookup_class_local_first(id, &ext.base, depth + 1) {
+                    Ok(b) if b != id => out.push(b),
+                    Ok(_) => {}
+                    Err(_) => complete = false,
                 }
             }
+        }
+        self.resolving_bases.pop();
+        let hit = std::mem::replace(&mut self.lowest_guard_hit, outer_hit);
+        self.lowest_guard_hit = self.lowest_guard_hit.min(hit);
+        let out = Rc::new(out);
+        // Cached unless it saw an outer class's unfinished bases (a hit on this class
+        // itself is the rule above, not a gap) or a base failed (perhaps at the depth limit).
+        if complete && (hit == usize::MAX || hit >= position) {
+            self.classes[id.0 as usize].bases = Some(out.clone());
         }
         out
     }
@@ -565,7 +618,7 @@ impl Library {
         if here {
             return Some(id);
         }
-        for base in self.extends_bases(id, depth) {
+        for &base in self.extends_bases(id, depth).iter() {
             if let Some(c) = self.member_component(base, name, depth + 1) {
                 return Some(c);
             }
@@ -804,17 +857,17 @@ impl Library {
         Ok(pick.into_iter().next().map(|(f, _)| f))
     }
 
-    fn suggest_member(&self, id: ClassId, wrong: &str) -> Option<String> {
-        let names: Vec<String> = self.child_names(id);
+    fn suggest_member(&mut self, id: ClassId, wrong: &str) -> Option<String> {
+        let names = self.child_names(id);
         let node = &self.classes[id.0 as usize];
         let comps = node.def.elements().filter_map(|(_, e)| match e {
             Element::Component(c) => Some(c.name.name.clone()),
             _ => None,
         });
-        closest(wrong, names.into_iter().chain(comps))
+        closest(wrong, names.iter().cloned().chain(comps))
     }
 
-    fn suggest_top(&self, wrong: &str, scope: Option<ClassId>) -> Option<String> {
+    fn suggest_top(&mut self, wrong: &str, scope: Option<ClassId>) -> Option<String> {
         let mut cands: Vec<String> = self
             .top
             .iter()
@@ -823,18 +876,30 @@ impl Library {
             .collect();
         let mut cur = scope;
         while let Some(s) = cur {
-            cands.extend(self.child_names(s));
+            cands.extend(self.child_names(s).iter().cloned());
             cur = self.classes[s.0 as usize].parent;
         }
+        cands.extend(self.root_entries().iter().cloned());
+        closest(wrong, cands.into_iter())
+    }
+
+    /// Class names in the root folders of the search path (listed once).
+    fn root_entries(&mut self) -> Rc<Vec<String>> {
+        if let Some(e) = &self.root_entries {
+            return e.clone();
+        }
+        let mut names = Vec::new();
         for Root::Folder(r) in &self.roots {
             if let Ok(entries) = std::fs::read_dir(r) {
                 for e in entries.filter_map(|e| e.ok()) {
                     let n = e.file_name().to_string_lossy().to_string();
-                    cands.push(n.strip_suffix(".mo").unwrap_or(&n).to_string());
+                    names.push(n.strip_suffix(".mo").unwrap_or(&n).to_string());
                 }
             }
         }
-        closest(wrong, cands.into_iter())
+        let names = Rc::new(names);
+        self.root_entries = Some(names.clone());
+        names
     }
 }
 
