@@ -18,6 +18,9 @@ pub enum EvalError {
     Invalid(String),
     /// Parameters defined in terms of each other.
     Cycle(String),
+    /// Valid Modelica that cannot be evaluated here yet, named (E005, not a numerical
+    /// failure).
+    Unsupported(String),
 }
 
 /// Evaluate `e` given the values of the variables it may use.
@@ -26,8 +29,8 @@ pub fn eval(
     var: &mut dyn FnMut(VarId) -> Result<Value, EvalError>,
 ) -> Result<Value, EvalError> {
     eval_calls(e, var, &|name, _, _| {
-        Err(EvalError::Invalid(format!(
-            "function `{name}` cannot be evaluated while flattening yet"
+        Err(EvalError::Unsupported(format!(
+            "a call of the function `{name}` in a value needed before simulation (a parameter's binding, an array size, a condition): user functions are evaluated only during the run"
         )))
     })
 }

@@ -16,6 +16,8 @@ pub(crate) struct FnState {
     outputs: Vec<(String, VarId)>,
     body: Vec<flat::Statement>,
     span: Span,
+    /// Its declaration was rejected (reported once): later calls are follow-on errors.
+    failed: bool,
 }
 
 pub(crate) type Functions = IndexMap<String, FnState>;
@@ -66,6 +68,14 @@ impl<'a> Flattener<'a> {
             )
             .at(span));
         };
+        if state.failed {
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!("`{full}` cannot be called: its declaration was rejected"),
+            )
+            .at(span)
+            .follow_on());
+        }
         let inputs = state.inputs.clone();
         let n_out = state.outputs.len();
         if !args.iterators.is_empty() {
@@ -158,8 +168,26 @@ impl<'a> Flattener<'a> {
                 outputs: vec![],
                 body: vec![],
                 span,
+                failed: false,
             },
         );
+        let r = self.prepare_function(full, class, inst, span);
+        if r.is_err() {
+            if let Some(st) = self.functions.get_mut(full) {
+                st.failed = true;
+            }
+        }
+        r
+    }
+
+    /// Instantiate a function's variables and translate its algorithm.
+    fn prepare_function(
+        &mut self,
+        full: &str,
+        class: crate::library::ClassId,
+        inst: InstanceId,
+        span: Span,
+    ) -> Result<(), Diagnostic> {
         self.fill_instance(inst, class, &super::Mod::default())?;
         let names: Vec<String> = self.instances[inst].slots.keys().cloned().collect();
         let mut inputs = Vec::new();
@@ -182,6 +210,14 @@ impl<'a> Flattener<'a> {
                 Some((Causality::Output, v)) => outputs.push((n, v)),
                 _ => {}
             }
+        }
+        if outputs.is_empty() {
+            return Err(super::unsupported("functions without outputs", span));
+        }
+        // Known before the body is translated, so that a recursive call checks its arguments.
+        if let Some(st) = self.functions.get_mut(full) {
+            st.inputs = inputs;
+            st.outputs = outputs;
         }
         let mut body = Vec::new();
         let sections = self.instances[inst].sections.clone();
@@ -208,12 +244,7 @@ impl<'a> Flattener<'a> {
                 }
             }
         }
-        if outputs.is_empty() {
-            return Err(super::unsupported("functions without outputs", span));
-        }
         if let Some(st) = self.functions.get_mut(full) {
-            st.inputs = inputs;
-            st.outputs = outputs;
             st.body = body;
         }
         Ok(())

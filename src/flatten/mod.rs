@@ -14,6 +14,7 @@ mod equations;
 mod expr;
 mod function;
 mod modifier;
+mod variability;
 
 use std::collections::HashMap;
 use std::rc::Rc;
@@ -241,6 +242,7 @@ impl<'a> Flattener<'a> {
         self.complete_instance(root);
         self.model.experiment = experiment(&def);
         self.generate_connections();
+        self.check_binding_variability();
         self.evaluate_parameters();
         self.check_overrides(overrides);
     }
@@ -938,6 +940,8 @@ impl<'a> Flattener<'a> {
             EvalError::Cycle(msg) => Diagnostic::new(Code::Cycle, msg).at(span).with_help(
                 "give one of these parameters a value that does not depend on the others",
             ),
+            EvalError::Unsupported(what) => unsupported(&what, span)
+                .with_help("write the value as an expression of parameters and built-in functions, or compute it in an equation"),
         }
     }
 
@@ -1011,7 +1015,10 @@ impl<'a> Flattener<'a> {
                     // A parameter bound to a non-constant expression: computed at initialisation.
                 }
                 Err(e) => {
-                    let span = self.model.variables[v].span;
+                    // At the value's text (the user's modifier or --param), not the
+                    // library declaration it modifies.
+                    let var = &self.model.variables[v];
+                    let span = var.spans.binding.unwrap_or(var.span);
                     self.errors.push(self.eval_error(e, span));
                 }
             }

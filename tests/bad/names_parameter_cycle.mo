@@ -1,7 +1,7 @@
 // oleo: check $FILE
 // exit: 1
 // code: E105
-// at: 7:21
+// at: 7:25
 // what: two parameters bound to each other
 model M
   parameter Integer n = m;

@@ -1,7 +1,7 @@
 // oleo: check $FILE
 // exit: 2
 // code: E301
-// at: 8:18
+// at: 8:22
 // message: division by zero
 // what: a parameter binding that divides by zero
 model M

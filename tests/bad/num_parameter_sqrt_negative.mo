@@ -1,7 +1,7 @@
 // oleo: check $FILE --param a=-4
 // exit: 2
 // code: E301
-// at: 8:18
+// at: 8:22
 // what: sqrt of a negative parameter (made negative by --param)
 model M
   parameter Real a = 4;

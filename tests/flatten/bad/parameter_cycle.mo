@@ -1,4 +1,4 @@
-// expect: E105 3:18
+// expect: E105 3:22
 model M
   parameter Real a = b;
   parameter Real b = a;
