@@ -642,10 +642,86 @@ pub struct Function {
     pub span: Span,
 }
 
+/// A connector of a component, or an `input` variable of one, as the flattener found
+/// it: what structure diagnostics need to name an unconnected input or flange (and
+/// W201) instead of one of its variables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connector {
+    /// Dotted name: `j.flange_a`, `pid.u`, `a[2].p`.
+    pub name: String,
+    /// Dotted name of the component holding it (`j`).
+    pub component: String,
+    /// Name of its class (`Flange_a`, `RealInput`; `Real` for a plain input).
+    pub class: String,
+    /// Its declaration, in the component's class.
+    pub span: Span,
+    /// The declaration of the model's own component that contains it (`j` in the model,
+    /// or `a` for `a.b.u`): the line a user changes.
+    pub component_span: Span,
+    /// Components between the model and the connector: 1 for `j.flange_a`.
+    pub depth: usize,
+    /// Its scalar variables (parameters excluded).
+    pub variables: Vec<VarId>,
+    /// A connector (usable in `connect`), not a plain `input Real u` of the component.
+    pub connectable: bool,
+    /// Appears as an inside connector in some `connect`.
+    pub connected: bool,
+    /// One of its variables got a value from a modifier (`t(tau = 1)`).
+    pub bound: bool,
+    /// An equation written outside its component uses one of its variables: the signal
+    /// is given textually (`lqr.x[1] = gear.psi;`), which Modelica allows instead of a
+    /// connection.
+    pub set_textually: bool,
+    /// Declared with a condition (`if useSupport`), so optional.
+    pub conditional: bool,
+    /// The reason of a `mustBeConnected = "..."` annotation, if any.
+    pub must_be_connected: Option<String>,
+    pub protected: bool,
+}
+
+impl Connector {
+    /// Every variable is an input (a causal input connector or an input variable).
+    pub fn is_input(&self, m: &FlatModel) -> bool {
+        !self.variables.is_empty()
+            && self
+                .variables
+                .iter()
+                .all(|v| m.variables[*v].causality == Causality::Input)
+    }
+
+    /// Every variable is an output.
+    pub fn is_output(&self, m: &FlatModel) -> bool {
+        !self.variables.is_empty()
+            && self
+                .variables
+                .iter()
+                .all(|v| m.variables[*v].causality == Causality::Output)
+    }
+
+    /// Its name inside its component (`tau` of `t.tau`).
+    pub fn member_name(&self) -> &str {
+        self.name
+            .strip_prefix(&self.component)
+            .and_then(|r| r.strip_prefix('.'))
+            .unwrap_or(&self.name)
+    }
+
+    /// The name of `v` inside the connector (`phi` of `j.flange_a.phi`).
+    pub fn member<'m>(&self, m: &'m FlatModel, v: VarId) -> &'m str {
+        let full = &m.variables[v].name;
+        full.strip_prefix(&self.name)
+            .and_then(|r| r.strip_prefix('.'))
+            .unwrap_or(full)
+    }
+}
+
 /// The flattened model.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct FlatModel {
     pub name: String,
+    /// The model's class name where it is declared: its file is the user's, whose
+    /// equations a structure diagnostic blames before library ones.
+    pub span: Span,
     pub description: Option<String>,
     pub variables: Vec<Variable>,
     pub equations: Vec<Equation>,
@@ -656,6 +732,8 @@ pub struct FlatModel {
     pub experiment: Experiment,
     /// Warnings found while flattening (W-codes), shown by every model command.
     pub warnings: Vec<crate::diagnostics::Diagnostic>,
+    /// Connectors and input variables of the model's components.
+    pub connectors: Vec<Connector>,
 }
 
 impl FlatModel {

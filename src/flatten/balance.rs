@@ -2,7 +2,9 @@
 //! the surplus (found with a maximum bipartite matching of equations to unknowns).
 
 use crate::diagnostics::{Code, Diagnostic};
-use crate::flat::{Equation, FlatModel, WhenAction};
+use crate::flat::{Connector, Equation, FlatModel, Origin, WhenAction};
+
+use super::blame::{competing_rows, connector_noun, missing_columns, surplus_rows, Blame, Cause};
 
 /// Counts of a balanced model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,9 +18,12 @@ pub struct Balance {
 /// One scalar equation for the matching: a label and the unknowns it involves.
 struct Row {
     label: String,
-    span: Option<crate::diagnostics::Span>,
+    origin: Origin,
     vars: Vec<usize>,
 }
+
+/// Most equations or variables listed in one diagnostic.
+const LIMIT: usize = 12;
 
 /// Check that `m` has as many equations as unknowns; say which are surplus if not.
 pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
@@ -43,7 +48,7 @@ pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
                 }
                 rows.push(Row {
                     label: m.equation_text(eq, "").trim_end().to_string(),
-                    span: Some(origin.span),
+                    origin: origin.clone(),
                     vars,
                 });
             }
@@ -53,7 +58,7 @@ pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
                         if let WhenAction::Assign { var, .. } = a {
                             rows.push(Row {
                                 label: format!("{} = ... (in when)", m.variables[*var].name),
-                                span: Some(origin.span),
+                                origin: origin.clone(),
                                 vars: vec![*var],
                             });
                         }
@@ -67,7 +72,7 @@ pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
         for v in &a.outputs {
             rows.push(Row {
                 label: format!("{} := ... (algorithm)", m.variables[*v].name),
-                span: Some(a.origin.span),
+                origin: a.origin.clone(),
                 vars: vec![*v],
             });
         }
@@ -77,102 +82,258 @@ pub fn check_balance(m: &FlatModel) -> Result<Balance, Vec<Diagnostic>> {
     let n_diff = differentiated.iter().filter(|d| **d).count();
     let adj: Vec<Vec<usize>> = rows.iter().map(|r| r.vars.clone()).collect();
     let (eq_match, var_match) = maximum_matching(&adj, m.variables.len());
-    let limit = 12;
-    if n_eq == n_unknowns {
-        let free_eqs: Vec<&Row> = rows
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| eq_match[*i].is_none())
-            .map(|(_, r)| r)
-            .collect();
-        if free_eqs.is_empty() {
-            return Ok(Balance {
-                equations: n_eq,
-                unknowns: n_unknowns,
-                differentiated: n_diff,
-            });
-        }
-        // Balanced by count, but some equations compete for the same unknowns while
-        // others are left without one: structurally singular.
-        let free_vars: Vec<String> = (0..m.variables.len())
-            .filter(|v| unknown[*v] && var_match[*v].is_none())
-            .map(|v| format!("`{}`", m.variables[v].name))
-            .collect();
-        let mut d = Diagnostic::new(Code::Singular, format!("the model is structurally singular: {} equation(s) cannot be matched to an unknown of their own", free_eqs.len()));
-        if let Some(s) = free_eqs[0].span {
-            d = d
-                .at(s)
-                .label("this equation only involves unknowns other equations already determine");
-        }
-        for r in free_eqs.iter().take(limit) {
-            d = d.note(format!("redundant or conflicting: {}", r.label));
-        }
-        d = d.note(format!(
-            "not determined by any equation: {}",
-            free_vars
-                .iter()
-                .take(limit)
-                .cloned()
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
-        return Err(vec![d.with_help("some variables have no equation while others have too many: check the connections and the equations listed")]);
+    let all_matched = eq_match.iter().all(Option::is_some)
+        && (0..m.variables.len()).all(|v| !unknown[v] || var_match[v].is_some());
+    if n_eq == n_unknowns && all_matched {
+        return Ok(Balance {
+            equations: n_eq,
+            unknowns: n_unknowns,
+            differentiated: n_diff,
+        });
     }
-    if n_eq > n_unknowns {
-        let surplus: Vec<&Row> = rows
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| eq_match[*i].is_none())
-            .map(|(_, r)| r)
-            .collect();
-        let mut d = Diagnostic::new(
-            Code::OverDetermined,
-            format!("the model has {n_eq} equations but only {n_unknowns} unknowns: {} equation(s) too many", n_eq - n_unknowns),
-        );
-        if let Some(first) = surplus.first().and_then(|r| r.span) {
-            d = d
-                .at(first)
-                .label("this equation has no unknown left to determine");
-        }
-        for r in surplus.iter().take(limit) {
-            d = d.note(format!("surplus candidate: {}", r.label));
-        }
-        if surplus.len() > limit {
-            d = d.note(format!("... and {} more", surplus.len() - limit));
-        }
-        return Err(vec![d.with_help(
-            "remove the redundant equations, or declare a variable that they determine",
-        )]);
-    }
-    let missing: Vec<&str> = (0..m.variables.len())
-        .filter(|v| unknown[*v] && var_match[*v].is_none())
-        .map(|v| m.variables[v].name.as_str())
+    // Which equations and unknowns to name: see `blame`.
+    let blame = Blame::new(m);
+    let keys: Vec<_> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| blame.equation_key(&r.origin, i))
         .collect();
+    let (surplus, row_of_col) = surplus_rows(&adj, m.variables.len(), &keys);
+    let missing = missing_columns(&adj, m.variables.len(), &unknown, |v| blame.variable_key(v));
+    let d = if n_eq == n_unknowns {
+        singular(m, &blame, &rows, &surplus, &missing)
+    } else if n_eq > n_unknowns {
+        over_determined(
+            m,
+            &rows,
+            &adj,
+            &row_of_col,
+            &surplus,
+            &missing,
+            n_eq,
+            n_unknowns,
+        )
+    } else {
+        under_determined(m, &blame, &missing, n_eq, n_unknowns)
+    };
+    Err(vec![d])
+}
+
+/// `a`, `b`, ... (at most LIMIT names, then "...").
+fn name_list(m: &FlatModel, vars: &[usize]) -> String {
+    let shown: Vec<String> = vars
+        .iter()
+        .take(LIMIT)
+        .map(|v| format!("`{}`", m.variables[*v].name))
+        .collect();
+    format!(
+        "{}{}",
+        shown.join(", "),
+        if vars.len() > LIMIT { ", ..." } else { "" }
+    )
+}
+
+/// Balanced by count, but some equations compete for the same unknowns while others are
+/// left without one: structurally singular. An unconnected input or connector among the
+/// unknowns left over is named as the cause, at the user's component.
+fn singular(
+    m: &FlatModel,
+    blame: &Blame,
+    rows: &[Row],
+    surplus: &[usize],
+    missing: &[usize],
+) -> Diagnostic {
+    let cause = missing.iter().find_map(|v| blame.cause(*v));
+    let mut d = match cause {
+        Some((k, c)) => Diagnostic::new(
+            Code::Singular,
+            format!(
+                "the model is structurally singular: {}",
+                cause_text(m, k, c)
+            ),
+        )
+        .at(c.component_span)
+        .label(format!("`{}` is declared here", c.component)),
+        None => {
+            let mut d = Diagnostic::new(
+                Code::Singular,
+                format!(
+                    "the model is structurally singular: {} equation(s) cannot be matched to an unknown of their own",
+                    surplus.len()
+                ),
+            );
+            if let Some(first) = surplus.first() {
+                d = d.at(rows[*first].origin.span).label(
+                    "this equation only involves unknowns other equations already determine",
+                );
+            }
+            d
+        }
+    };
+    for r in surplus.iter().take(LIMIT) {
+        d = d.note(format!("redundant or conflicting: {}", rows[*r].label));
+    }
+    d = d.note(format!(
+        "not determined by any equation: {}",
+        name_list(m, missing)
+    ));
+    match cause {
+        Some((k, c)) => d.with_help(fix_text(k, c)),
+        None => d.with_help("some variables have no equation while others have too many: check the connections and the equations listed"),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn over_determined(
+    m: &FlatModel,
+    rows: &[Row],
+    adj: &[Vec<usize>],
+    row_of_col: &[Option<usize>],
+    surplus: &[usize],
+    missing: &[usize],
+    n_eq: usize,
+    n_unknowns: usize,
+) -> Diagnostic {
     let mut d = Diagnostic::new(
-        Code::UnderDetermined,
+        Code::OverDetermined,
         format!(
-            "the model has {n_unknowns} unknowns but only {n_eq} equations: {} equation(s) missing",
-            n_unknowns - n_eq
+            "the model has {n_eq} equations but only {n_unknowns} unknowns: {} equation(s) too many",
+            n_eq - n_unknowns
         ),
     );
-    if let Some(first) = (0..m.variables.len()).find(|v| unknown[*v] && var_match[*v].is_none()) {
+    if let Some(first) = surplus.first() {
         d = d
-            .at(m.variables[first].span)
-            .label("no equation determines this variable");
+            .at(rows[*first].origin.span)
+            .label("this equation has no unknown left to determine");
     }
-    let shown: Vec<String> = missing
-        .iter()
-        .take(limit)
-        .map(|s| format!("`{s}`"))
+    for r in surplus.iter().take(LIMIT) {
+        d = d.note(format!("surplus candidate: {}", rows[*r].label));
+    }
+    if surplus.len() > LIMIT {
+        d = d.note(format!("... and {} more", surplus.len() - LIMIT));
+    }
+    // The equations it competes with: removing any one of them instead also balances.
+    let mut rivals: Vec<usize> = competing_rows(adj, row_of_col, surplus)
+        .into_iter()
+        .filter(|r| !surplus.contains(r))
         .collect();
-    d = d.note(format!(
-        "not determined by any equation: {}{}",
-        shown.join(", "),
-        if missing.len() > limit { ", ..." } else { "" }
-    ));
-    Err(vec![d.with_help(
-        "add equations for these variables, bind them (`Real x = ...`), or make them parameters",
-    )])
+    rivals.sort_unstable();
+    if !rivals.is_empty() {
+        let shown: Vec<&str> = rivals
+            .iter()
+            .take(LIMIT)
+            .map(|r| rows[*r].label.as_str())
+            .collect();
+        d = d.note(format!(
+            "it determines the same unknowns as: {}{}",
+            shown.join("  "),
+            if rivals.len() > LIMIT { "  ..." } else { "" }
+        ));
+    }
+    if !missing.is_empty() {
+        d = d.note(format!(
+            "while these have no equation: {}",
+            name_list(m, missing)
+        ));
+    }
+    d.with_help("remove the redundant equation (or one of those it competes with), or declare a variable that they determine")
+}
+
+fn under_determined(
+    m: &FlatModel,
+    blame: &Blame,
+    missing: &[usize],
+    n_eq: usize,
+    n_unknowns: usize,
+) -> Diagnostic {
+    let counts = format!(
+        "the model has {n_unknowns} unknowns but only {n_eq} equations: {} equation(s) missing",
+        n_unknowns - n_eq
+    );
+    let not_determined = format!("not determined by any equation: {}", name_list(m, missing));
+    let Some(&first) = missing.first() else {
+        return Diagnostic::new(Code::UnderDetermined, counts);
+    };
+    let Some((cause, c)) = blame.cause(first) else {
+        return Diagnostic::new(Code::UnderDetermined, counts)
+            .at(m.variables[first].span)
+            .label("no equation determines this variable")
+            .note(not_determined)
+            .with_help(
+                "add equations for these variables, bind them (`Real x = ...`), or make them parameters",
+            );
+    };
+    let mut d = Diagnostic::new(
+        Code::UnderDetermined,
+        format!("{} ({counts})", cause_text(m, cause, c)),
+    )
+    .at(c.component_span);
+    d = match cause {
+        Cause::UnconnectedInput => d.label(format!(
+            "`{}` is declared here; its input `{}` has no connection and no value",
+            c.component,
+            c.member_name()
+        )),
+        Cause::OpenConnector => d.label(format!(
+            "`{}` is declared here; nothing is connected to `{}`",
+            c.component, c.name
+        )),
+    };
+    if c.span != c.component_span {
+        d = d.also(c.span, format!("`{}` is declared here", c.name));
+    }
+    let mut others: Vec<String> = Vec::new();
+    for v in missing.iter().skip(1) {
+        if let Some((k, o)) = blame.cause(*v) {
+            let t = cause_text(m, k, o);
+            if o.name != c.name && !others.contains(&t) {
+                others.push(t);
+            }
+        }
+    }
+    for o in others.iter().take(LIMIT) {
+        d = d.note(format!("also: {o}"));
+    }
+    d = d.note(not_determined);
+    d.with_help(fix_text(cause, c))
+}
+
+/// What fixes an unconnected input or connector.
+fn fix_text(cause: Cause, c: &Connector) -> String {
+    match cause {
+        Cause::UnconnectedInput => format!(
+            "connect it to a signal (`connect(<output>, {})`), or give it a value in the modifier (`{}`)",
+            c.name,
+            super::unconnected::modifier_text(c)
+        ),
+        Cause::OpenConnector => format!(
+            "connect `{}` to the rest of the system, or fix it (connect it to a Fixed or Ground component, or give its potential a value)",
+            c.name
+        ),
+    }
+}
+
+/// "input `j.u` is not connected" / "flange `j.flange_a` is connected to nothing: its
+/// potential `phi` is not determined".
+fn cause_text(m: &FlatModel, cause: Cause, c: &Connector) -> String {
+    match cause {
+        Cause::UnconnectedInput => format!("input `{}` is not connected", c.name),
+        Cause::OpenConnector => {
+            let potentials: Vec<String> = c
+                .variables
+                .iter()
+                .filter(|v| !m.variables[**v].flow)
+                .map(|v| format!("`{}`", c.member(m, *v)))
+                .collect();
+            format!(
+                "{} `{}` is connected to nothing: its potential {} {} not determined",
+                connector_noun(&c.class),
+                c.name,
+                potentials.join(", "),
+                if potentials.len() == 1 { "is" } else { "are" }
+            )
+        }
+    }
 }
 
 /// Maximum bipartite matching (augmenting paths, iterative so large models cannot

@@ -169,7 +169,11 @@ impl<'a> Flattener<'a> {
     }
 
     /// The scalar variables of a connector node, with names relative to it.
-    fn leaves(&mut self, n: &Node, prefix: String) -> Result<Vec<(String, VarId)>, Diagnostic> {
+    pub(crate) fn leaves(
+        &mut self,
+        n: &Node,
+        prefix: String,
+    ) -> Result<Vec<(String, VarId)>, Diagnostic> {
         Ok(match n {
             Node::Var(v) => vec![(prefix, *v)],
             Node::Array(dims, items) => {
@@ -285,6 +289,7 @@ impl<'a> Flattener<'a> {
                 });
             }
         }
+        self.connected_inside = connected_inside;
     }
 }
 

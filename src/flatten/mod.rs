@@ -8,12 +8,14 @@
 //! instantiated the same way in hidden package instances and inlined as values.
 
 mod balance;
+pub mod blame;
 mod call;
 mod connect;
 mod equations;
 mod expr;
 mod function;
 mod modifier;
+mod unconnected;
 mod variability;
 
 use std::collections::HashMap;
@@ -99,6 +101,8 @@ pub(crate) struct Instance {
     /// Variability imposed from outside (`parameter Rec r`).
     pub variability: Variability,
     pub flow: bool,
+    /// The component declaration it instantiates (the name), for messages.
+    pub decl: Span,
 }
 
 /// Per-variable facts the flattener needs beyond [`flat::Variable`].
@@ -109,6 +113,8 @@ pub(crate) struct VarMeta {
     pub hidden: bool,
     /// The variable belongs to a connector instance (or is a connector itself).
     pub in_connector: bool,
+    /// A modifier or declaration gave it a binding equation (`t(tau = 1)`).
+    pub bound: bool,
 }
 
 /// A resolved component type.
@@ -144,6 +150,10 @@ pub(crate) struct Flattener<'a> {
     depth: usize,
     /// Variables of components whose instantiation failed (no follow-on E211).
     failed_vars: std::collections::HashSet<VarId>,
+    /// Connectors (and input variables) of component instances, in declaration order.
+    pub connector_decls: Vec<unconnected::ConnectorDecl>,
+    /// Variables connected as part of an inside connector (filled by the connections).
+    pub connected_inside: std::collections::HashSet<VarId>,
 }
 
 /// Depth of nested component instantiation beyond which a model is taken as recursive.
@@ -167,6 +177,8 @@ pub fn flatten(
         functions: Default::default(),
         depth: 0,
         failed_vars: Default::default(),
+        connector_decls: Vec::new(),
+        connected_inside: Default::default(),
     };
     f.run(model, overrides);
     if !f.errors.is_empty() {
@@ -197,6 +209,7 @@ impl<'a> Flattener<'a> {
         let node = self.lib.get(model);
         let def = node.def.clone();
         self.model.name = node.full_name.clone();
+        self.model.span = def.name.span;
         self.model.description = def.description().map(str::to_string);
         if !matches!(
             def.kind,
@@ -242,6 +255,7 @@ impl<'a> Flattener<'a> {
         self.complete_instance(root);
         self.model.experiment = experiment(&def);
         self.generate_connections();
+        self.collect_connectors();
         self.check_binding_variability();
         self.evaluate_parameters();
         self.check_overrides(overrides);
@@ -312,6 +326,7 @@ impl<'a> Flattener<'a> {
             causality: Causality::None,
             variability: Variability::Continuous,
             flow: false,
+            decl: Span::default(),
         });
         self.instances.len() - 1
     }
@@ -631,7 +646,12 @@ impl<'a> Flattener<'a> {
             span: comp.name.span,
             decl_span: comp.span,
         };
-        match ty.base {
+        let connector_class = match ty.base {
+            TypeBase::Class(c, _) if ty.connector => Some(self.lib.get(c).name.clone()),
+            TypeBase::Scalar(_) if ty.connector => Some(comp.type_spec.name.dotted()),
+            _ => None,
+        };
+        let node = match ty.base {
             TypeBase::Scalar(st) => self
                 .instantiate_scalar(inst, &info, st, &dims, &m)
                 .map(Some),
@@ -674,7 +694,11 @@ impl<'a> Flattener<'a> {
                 self.depth -= 1;
                 r.map(Some)
             }
+        }?;
+        if let Some(n) = &node {
+            self.record_connector(inst, &info, &comp, connector_class, n);
         }
+        Ok(node)
     }
 
     fn instantiate_structured(
@@ -703,6 +727,7 @@ impl<'a> Flattener<'a> {
                 i.causality = info.causality;
                 i.variability = info.variability;
                 i.flow = info.flow;
+                i.decl = info.span;
             }
             let em = if dims.is_empty() {
                 m.clone()
@@ -1042,6 +1067,11 @@ impl<'a> Flattener<'a> {
         self.model.variables = kept;
         let mut m = self.model;
         remap_model(&mut m, &map);
+        for c in &mut m.connectors {
+            for v in &mut c.variables {
+                *v = map.get(*v).copied().unwrap_or(*v);
+            }
+        }
         m.functions = functions;
         m
     }
@@ -1099,6 +1129,7 @@ impl<'a> Flattener<'a> {
                 owner: inst,
                 hidden,
                 in_connector,
+                bound: false,
             });
             vars.push((self.model.variables.len() - 1, idx));
         }
@@ -1132,6 +1163,7 @@ impl<'a> Flattener<'a> {
                     self.model.variables[v].binding = Some(e);
                     self.model.variables[v].spans.binding = Some(b.expr.span);
                 } else {
+                    self.meta[v].bound = true;
                     let context = self.instances[inst].path.clone();
                     self.model.equations.push(flat::Equation::Equal {
                         lhs: Expr::Var(v),

@@ -81,6 +81,15 @@ pub fn split(m: &FlatModel, eliminated: &[bool]) -> Result<Split, Vec<Diagnostic
         let Equation::Equal { lhs, rhs, origin } = eq else {
             continue;
         };
+        // An Integer or Boolean unknown alone on one side is defined by the equation even
+        // when the other side reads continuous unknowns (`b = x > 0.5`): it changes only at
+        // events, and the equation cannot determine a Real unknown.
+        if let Some(v) = defined_variable(lhs, rhs, m, &discrete) {
+            if m.variables[v].ty != ScalarType::Real {
+                discrete_equations.push((k, v));
+                continue;
+            }
+        }
         // An equation with no continuous unknown defines a discrete variable.
         let mut has_continuous = false;
         for e in [lhs, rhs] {
@@ -161,7 +170,12 @@ pub fn reduce_index(
     let mut st = Structure::new(s.unknowns.len(), &inc);
     match pantelides(&mut st, MAX_DIFFERENTIATIONS) {
         Ok(assign) => Ok((st, assign)),
-        Err(PantelidesError::Singular { equations }) => {
+        Err(PantelidesError::Singular { mut equations }) => {
+            // Name the user's latest equation first, a library one only if nothing else.
+            let blame = crate::flatten::blame::Blame::new(m);
+            equations.sort_by_key(|e| {
+                std::cmp::Reverse(blame.equation_key(m.equations[s.equations[*e]].origin(), *e))
+            });
             let mut d = Diagnostic::new(
                 Code::Singular,
                 format!("the model is structurally singular: {} equation(s) cannot all be satisfied by its unknowns, even after differentiating them {MAX_DIFFERENTIATIONS} times", equations.len()),
