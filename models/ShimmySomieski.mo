@@ -15,8 +15,8 @@ model ShimmySomieski
   // Table 2.1
   parameter Real a(unit = "m") = 0.1 "Half contact length of the tyre";
   parameter Real e(unit = "m") = 0.1 "Caster length: pivot axis to contact centre (trailing)";
-  parameter Real I_z(unit = "kg.m2") = 1 "Moment of inertia of the gear about the vertical pivot axis";
-  parameter Real F_z(unit = "N") = 9000 "Vertical tyre force";
+  parameter Real I_z(unit = "kg.m2", min = 0) = 1 "Moment of inertia of the gear about the vertical pivot axis";
+  parameter Real F_z(unit = "N", min = 0) = 9000 "Vertical tyre force";
   parameter Real c(unit = "N.m/rad") = -1e4
     "Torsional spring rate of the torsion link (Table 2.1; the thesis's Fig. 2.5 needs -1e5)";
   parameter Real k(unit = "N.m.s/rad") = -40 "Torsional damping constant (Table 2.1: 0 to -50)";
@@ -24,12 +24,12 @@ model ShimmySomieski
   parameter Real c_Ma(unit = "m/rad") = -2 "Self-aligning moment derivative per unit vertical force";
   parameter Real kappa(unit = "N.m2/rad") = -0.15*a^2*c_Fa*F_z
     "Tread width moment constant, -0.15 a^2 c_Fa F_z (= -270 with the defaults, as in Table 2.1)";
-  parameter Real sigma(unit = "m") = 0.3 "Relaxation length of the tyre";
+  parameter Real sigma(unit = "m", min = 0) = 0.3 "Relaxation length of the tyre";
   parameter Real alpha_g(unit = "rad") = 10*pi/180 "Limit angle of the self-aligning moment (10 deg)";
   parameter Real zeta(unit = "rad") = 5*pi/180 "Limit angle of the side force (5 deg)";
 
   // Operating point and disturbance
-  parameter Real V(unit = "m/s") = 100 "Taxiing velocity (must be > 0)";
+  parameter Real V(unit = "m/s", min = 0) = 100 "Taxiing velocity (must be > 0)";
   parameter Real psi_0(unit = "rad") = 0 "Initial yaw angle";
   parameter Real y_0(unit = "m") = 1e-3
     "Initial lateral deflection of the leading contact point (the disturbance)";

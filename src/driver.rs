@@ -100,7 +100,8 @@ pub fn load(req: &ModelRequest) -> (Library, Result<ClassId, Vec<Diagnostic>>) {
     (lib, chosen)
 }
 
-/// Load, choose and flatten. The library is returned for rendering diagnostics.
+/// Load, choose and flatten, then check the parameters against their `min`/`max`
+/// (E213). The library is returned for rendering diagnostics.
 pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Diagnostic>>) {
     let start = std::time::Instant::now();
     let (mut lib, chosen) = load(req);
@@ -116,7 +117,15 @@ pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Di
     let flat = flatten::flatten(&mut lib, model, &overrides);
     crate::timing::record("flatten", start);
     let flat = match flat {
-        Ok(f) if lib.load_errors.is_empty() => Ok(f),
+        Ok(f) if lib.load_errors.is_empty() => {
+            // Values outside their declared min/max are user errors, whatever runs next.
+            let out_of_bounds = flatten::check_parameter_bounds(&f);
+            if out_of_bounds.is_empty() {
+                Ok(f)
+            } else {
+                Err(out_of_bounds)
+            }
+        }
         Ok(_) => Err(std::mem::take(&mut lib.load_errors)),
         Err(mut e) => {
             // Parse errors in library files explain many lookup failures: show them first.

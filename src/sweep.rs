@@ -8,6 +8,11 @@
 //! start values), the model is built and compiled once per worker and each point only
 //! sets the parameters (derived ones recomputed from their bindings), initialises and
 //! linearises. Otherwise every point flattens the model with its overrides.
+//!
+//! A point that fails (initialisation, a parameter outside its `min`/`max`, a singular
+//! linearisation, anything) does not stop the map: it becomes a row of NaN with its
+//! error ([`Point::error`]), and [`failed_points_warning`] names the failed points (W303).
+//! Only a sweep whose every point fails is an error (the first point's).
 
 use faer::Mat;
 use rayon::prelude::*;
@@ -39,6 +44,26 @@ pub struct Point {
     pub damping_ratio: f64,
     /// All eigenvalues (for root loci).
     pub modes: Vec<Mode>,
+    /// Why this point failed (its numbers are then NaN); `None` for a good point.
+    pub error: Option<Diagnostic>,
+}
+
+impl Point {
+    /// The row of a failed point: NaN numbers, not stable, the first error kept.
+    pub fn failed(values: &[f64], errors: Vec<Diagnostic>) -> Point {
+        let error = errors.into_iter().find(|d| !d.is_warning());
+        Point {
+            values: values.to_vec(),
+            max_real: f64::NAN,
+            stable: false,
+            frequency_hz: f64::NAN,
+            damping_ratio: f64::NAN,
+            modes: Vec::new(),
+            error: Some(error.unwrap_or_else(|| {
+                Diagnostic::new(Code::Solver, "the grid point failed without a message")
+            })),
+        }
+    }
 }
 
 /// Parse `NAME=START:STOP:STEP` (the grid includes STOP when the steps land on it).
@@ -92,7 +117,9 @@ pub fn grid(axes: &[Axis]) -> Vec<Vec<f64>> {
     out
 }
 
-/// Linearise at every grid point (in parallel) and analyse A.
+/// Linearise at every grid point (in parallel) and analyse A. Failed points are rows
+/// with their error; `Err` only if every point failed (the first point's errors) or the
+/// model itself is broken (a syntax or name error at the first point).
 pub fn sweep(
     base: &ModelRequest,
     axes: &[Axis],
@@ -100,28 +127,118 @@ pub fn sweep(
 ) -> Result<Vec<Point>, Vec<Diagnostic>> {
     let points = grid(axes);
     // Check the model once, so a broken model gives one error, not one per point.
-    point(
+    if let Err(errors) = point(
         base,
         axes,
         &points.first().cloned().unwrap_or_default(),
         steady,
-    )?;
-    if let Some(plan) = Parametric::probe(base, axes, &points) {
-        if let Ok(result) = sweep_parametric(&plan, &points, steady) {
-            return Ok(result);
+    ) {
+        if errors
+            .iter()
+            .all(|d| d.is_warning() || is_model_wide(d.code))
+        {
+            return Err(errors);
         }
     }
-    sweep_flattening(base, axes, &points, steady)
+    let results = match Parametric::probe(base, axes, &points) {
+        Some(plan) => sweep_parametric(&plan, base, axes, &points, steady),
+        None => each_flattening(base, axes, &points, steady),
+    }?;
+    collect(&points, results)
+}
+
+/// Errors that no parameter value causes or cures: syntax, names, the command line.
+fn is_model_wide(code: Code) -> bool {
+    let s = code.as_str();
+    s.starts_with("E0") || s.starts_with("E1") || s.starts_with("E9")
+}
+
+/// The points with failures as NaN rows; the first point's errors if all failed.
+fn collect(
+    points: &[Vec<f64>],
+    results: Vec<Result<Point, Vec<Diagnostic>>>,
+) -> Result<Vec<Point>, Vec<Diagnostic>> {
+    if !results.is_empty() && results.iter().all(Result::is_err) {
+        return Err(results
+            .into_iter()
+            .next()
+            .and_then(Result::err)
+            .unwrap_or_default());
+    }
+    Ok(points
+        .iter()
+        .zip(results)
+        .map(|(values, r)| r.unwrap_or_else(|e| Point::failed(values, e)))
+        .collect())
+}
+
+/// W303 naming the failed points (the first few, their codes, and the first error's
+/// message), or `None` if every point succeeded.
+pub fn failed_points_warning(axes: &[Axis], points: &[Point]) -> Option<Diagnostic> {
+    const SHOWN: usize = 5;
+    let failed: Vec<&Point> = points.iter().filter(|p| p.error.is_some()).collect();
+    let first = failed.first()?;
+    let names: Vec<String> = failed
+        .iter()
+        .take(SHOWN)
+        .map(|p| {
+            let at: Vec<String> = axes
+                .iter()
+                .zip(&p.values)
+                .map(|(a, v)| format!("{} = {}", a.name, crate::flatten::format_number(*v)))
+                .collect();
+            let code = p.error.as_ref().map_or("?", |d| d.code.as_str());
+            format!("{} ({code})", at.join(", "))
+        })
+        .collect();
+    let more = if failed.len() > SHOWN {
+        format!(", and {} more", failed.len() - SHOWN)
+    } else {
+        String::new()
+    };
+    let mut d = Diagnostic::new(
+        Code::SweepPointFailed,
+        format!(
+            "{} of {} grid points failed: {}{more}; their rows hold NaN and the code in the `error` column",
+            failed.len(),
+            points.len(),
+            names.join("; ")
+        ),
+    );
+    if let Some(e) = &first.error {
+        d = d.note(format!(
+            "the first failure: {}[{}]: {}",
+            e.severity(),
+            e.code,
+            e.message
+        ));
+    }
+    Some(
+        d.with_help(
+            "run `oleo linearize` with the point's --param values to see its error in full",
+        ),
+    )
 }
 
 /// The slow path: every grid point flattens and builds the model anew (public as the
-/// reference the fast path is tested against).
+/// reference the fast path is tested against). Failed points are rows with their error.
 pub fn sweep_flattening(
     base: &ModelRequest,
     axes: &[Axis],
     points: &[Vec<f64>],
     steady: bool,
 ) -> Result<Vec<Point>, Vec<Diagnostic>> {
+    let results = each_flattening(base, axes, points, steady)?;
+    collect(points, results)
+}
+
+/// Every point through [`point`], in parallel.
+fn each_flattening(
+    base: &ModelRequest,
+    axes: &[Axis],
+    points: &[Vec<f64>],
+    steady: bool,
+) -> Result<Vec<Result<Point, Vec<Diagnostic>>>, Vec<Diagnostic>> {
     // Flattening recurses with the model's depth: give the workers room.
     let pool = rayon::ThreadPoolBuilder::new()
         .stack_size(256 << 20)
@@ -132,12 +249,12 @@ pub fn sweep_flattening(
                 format!("cannot start worker threads: {e}"),
             )]
         })?;
-    pool.install(|| {
+    Ok(pool.install(|| {
         points
             .par_iter()
             .map(|values| point(base, axes, values, steady))
             .collect()
-    })
+    }))
 }
 
 /// Whether [`sweep`] can take the fast path for these axes (the structure probe passes).
@@ -193,6 +310,25 @@ impl Parametric {
             flat,
             axis_vars,
             derived,
+        })
+    }
+
+    /// Whether these parameter values lie within their declared `min`/`max` (E213 is
+    /// reported by the slow path, which points at the `--param` text).
+    fn within_bounds(&self, params: &[(VarId, f64)]) -> bool {
+        let vars = &self.flat.variables;
+        let mut current: Vec<Option<f64>> = vars
+            .iter()
+            .map(|v| v.value.as_ref().and_then(Value::as_f64))
+            .collect();
+        for &(v, x) in params {
+            current[v] = Some(x);
+        }
+        params.iter().all(|&(v, x)| {
+            let bounds = crate::flatten::Bounds::of(&vars[v], &mut |p| current[p]);
+            bounds
+                .violated(x, crate::flatten::PARAMETER_TOLERANCE)
+                .is_none()
         })
     }
 
@@ -258,16 +394,22 @@ fn structure_signature(f: &FlatModel) -> (Vec<String>, Vec<String>, Vec<String>)
     (vars, eqs, init)
 }
 
-/// The fast path: one compiled model per worker, re-parameterised at every point. Any
-/// failure (a point where the start-point choices of the build do not hold) sends the
-/// whole sweep to the slow path, which reports per point.
+/// The fast path: one compiled model per worker, re-parameterised at every point. A
+/// point that fails here (a parameter outside its bounds, or a point where the
+/// start-point choices of the build do not hold) is run again through the slow path,
+/// which either succeeds or reports the point's own error. If the model cannot be
+/// compiled at all, every point takes the slow path.
 fn sweep_parametric(
     plan: &Parametric,
+    base: &ModelRequest,
+    axes: &[Axis],
     points: &[Vec<f64>],
     steady: bool,
-) -> Result<Vec<Point>, ()> {
+) -> Result<Vec<Result<Point, Vec<Diagnostic>>>, Vec<Diagnostic>> {
+    let Ok(probe) = Simulation::new(&plan.flat) else {
+        return each_flattening(base, axes, points, steady);
+    };
     // The variables of the built DAE's model, by the flat model's names.
-    let probe = Simulation::new(&plan.flat).map_err(|_| ())?;
     let index: std::collections::HashMap<&str, VarId> = probe
         .dae
         .model
@@ -281,8 +423,13 @@ fn sweep_parametric(
     let pool = rayon::ThreadPoolBuilder::new()
         .stack_size(64 << 20)
         .build()
-        .map_err(|_| ())?;
-    pool.install(|| {
+        .map_err(|e| {
+            vec![Diagnostic::new(
+                Code::Solver,
+                format!("cannot start worker threads: {e}"),
+            )]
+        })?;
+    let fast: Vec<Result<Point, ()>> = pool.install(|| {
         points
             .par_iter()
             .map_init(
@@ -290,6 +437,9 @@ fn sweep_parametric(
                 |sim, values| {
                     let sim = sim.as_mut().ok_or(())?;
                     let params = plan.parameter_values(values).ok_or(())?;
+                    if !plan.within_bounds(&params) {
+                        return Err(());
+                    }
                     let mapped: Vec<(VarId, f64)> = params
                         .iter()
                         .filter_map(|&(v, x)| dae_var(v).map(|d| (d, x)))
@@ -303,8 +453,18 @@ fn sweep_parametric(
                     analyse(values, &lin.a).map_err(|_| ())
                 },
             )
-            .collect::<Result<Vec<Point>, ()>>()
-    })
+            .collect()
+    });
+    // The points the fast path could not do, again through the slow path.
+    Ok(pool.install(|| {
+        fast.into_par_iter()
+            .zip(points.par_iter())
+            .map(|(r, values)| match r {
+                Ok(p) => Ok(p),
+                Err(()) => point(base, axes, values, steady),
+            })
+            .collect()
+    }))
 }
 
 fn point(
@@ -318,8 +478,6 @@ fn point(
         req.params
             .push(format!("{}={}", a.name, crate::flat::format_real(*v)));
     }
-    let (_, flat) = flatten_request(&req);
-    let flat = flat?;
     let at = |d: Vec<Diagnostic>| {
         let names: Vec<String> = axes
             .iter()
@@ -327,9 +485,17 @@ fn point(
             .map(|(a, v)| format!("{} = {v}", a.name))
             .collect();
         d.into_iter()
-            .map(|x| x.note(format!("at the grid point {}", names.join(", "))))
+            .map(|x| {
+                if is_model_wide(x.code) {
+                    x
+                } else {
+                    x.note(format!("at the grid point {}", names.join(", ")))
+                }
+            })
             .collect::<Vec<_>>()
     };
+    let (_, flat) = flatten_request(&req);
+    let flat = flat.map_err(at)?;
     let mut sim = Simulation::new(&flat).map_err(at)?;
     let mut op = sim
         .initialize(flat.experiment.start_time.unwrap_or(0.0))
@@ -367,5 +533,6 @@ fn analyse(values: &[f64], a: &[Vec<f64>]) -> Result<Point, Vec<Diagnostic>> {
         frequency_hz: least.map(|m| m.frequency_hz).unwrap_or(f64::NAN),
         damping_ratio: least.map(|m| m.damping_ratio).unwrap_or(f64::NAN),
         modes,
+        error: None,
     })
 }

@@ -208,10 +208,11 @@ fn numerical_failure_exits_2_names_time_and_keeps_results() {
     ]);
     let (_, err) = text(&o);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("E303") && err.contains("t = 0.99"), "{err}");
+    // It passes --max-abs (1e15) just before t = 1: divergence, naming the variable.
+    assert!(err.contains("E305") && err.contains("t = 0.99"), "{err}");
     assert!(
-        err.contains("der(x) = x ^ 2"),
-        "the failing equation is named: {err}"
+        err.contains("`x` = "),
+        "the diverging variable is named: {err}"
     );
     let table = oleo::output::read_csv(&out).expect("partial results are a valid CSV");
     let t = table.time().unwrap();
@@ -365,7 +366,7 @@ fn sweep_writes_the_stability_map_contract() {
     let mut lines = body.lines();
     assert_eq!(
         lines.next(),
-        Some("V,k,max_real,stable,frequency_hz,damping_ratio")
+        Some("V,k,max_real,stable,frequency_hz,damping_ratio,error")
     );
     let rows: Vec<Vec<String>> = lines
         .map(|l| l.split(',').map(str::to_string).collect())

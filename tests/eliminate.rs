@@ -17,7 +17,10 @@ fn both(file: &str, model: Option<&str>, stop: Option<f64>) -> (Memory, Memory, 
         let (lib, flat) = flatten(file, model, &[]);
         let mut sim = Simulation::with_elimination(&flat, eliminate)
             .unwrap_or_else(|e| panic!("{file}: {}", render(&lib, &e)));
-        let opts = SimOptions::from_experiment(&flat.experiment, stop, None, Some(1e-10));
+        let mut opts = SimOptions::from_experiment(&flat.experiment, stop, None, Some(1e-10));
+        // Some of these models grow without bound (ProductStart: e^(25 t)); the
+        // comparison is about the two paths, not about divergence.
+        opts.max_abs = f64::INFINITY;
         let mut mem = Memory::default();
         let stats = sim
             .run(&opts, &mut mem)

@@ -9,7 +9,7 @@ use clap::Args;
 use oleo::diagnostics::SourceMap;
 use oleo::flatten::check_balance;
 
-use super::{cli_error, flatten_model, out, report, request, ModelArgs, NullSink};
+use super::{cli_error, flatten_model, out, report, request, warn, ModelArgs, NullSink};
 
 #[derive(Args)]
 pub struct LinearizeArgs {
@@ -91,7 +91,10 @@ pub fn linearize(args: &LinearizeArgs) -> ExitCode {
                 None,
             );
             match sim.run(&opts, &mut NullSink) {
-                Ok(_) => sim.last_state.clone(),
+                Ok(stats) => {
+                    warn(&lib.sources, &stats.warnings);
+                    sim.last_state.clone()
+                }
                 Err(errs) => return report(&lib.sources, &errs),
             }
         }

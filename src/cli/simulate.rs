@@ -35,6 +35,14 @@ pub struct SimulateArgs {
     /// Linear solver: dense, sparse (KLU) or auto.
     #[arg(long, default_value = "auto")]
     solver: String,
+    /// Variables leaving their declared min/max during the run: warn (W301, once per
+    /// variable), error (E306: stop, exit 2, rows kept) or off.
+    #[arg(long, value_name = "warn|error|off", default_value = "warn", value_parser = ["warn", "error", "off"])]
+    check_bounds: String,
+    /// Stop with E305 (exit 2, rows kept) when a variable exceeds this many times its
+    /// nominal value (1 where none is declared); non-finite values always stop the run.
+    #[arg(long, value_name = "X", default_value_t = oleo::solve::simulate::DEFAULT_MAX_ABS)]
+    max_abs: f64,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -120,6 +128,15 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         args.tolerance,
     );
     opts.linear_solver = solver;
+    opts.check_bounds =
+        oleo::solve::simulate::CheckBounds::parse(&args.check_bounds).unwrap_or_default();
+    if args.max_abs.is_nan() || args.max_abs <= 0.0 {
+        return super::cli_error(
+            format!("`--max-abs {}` must be a positive number", args.max_abs),
+            "write e.g. --max-abs 1e12 (in nominal units of each variable)",
+        );
+    }
+    opts.max_abs = args.max_abs;
     let mut sim = match oleo::solve::simulate::Simulation::new(&flat) {
         Ok(s) => s,
         Err(errs) => return report(&lib.sources, &errs),
@@ -196,8 +213,13 @@ pub fn simulate(args: &SimulateArgs) -> ExitCode {
         );
     }
     if !args.quiet {
+        let bounds = match stats.out_of_bounds {
+            0 => String::new(),
+            1 => ", 1 variable out of bounds".to_string(),
+            n => format!(", {n} variables out of bounds"),
+        };
         eprintln!(
-            "{}: {} rows to {} ({} unknowns, {} states, index {}, {} steps, {} events)",
+            "{}: {} rows to {} ({} unknowns, {} states, index {}, {} steps, {} events{bounds})",
             flat.name,
             stats.rows,
             args.out.display(),

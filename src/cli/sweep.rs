@@ -7,7 +7,7 @@ use clap::Args;
 
 use oleo::driver;
 
-use super::{cli_error, report, request, ModelArgs};
+use super::{cli_error, report, request, warn, ModelArgs};
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -53,7 +53,7 @@ pub fn sweep(args: &SweepArgs) -> ExitCode {
         text.push_str(&a.name);
         text.push(',');
     }
-    text.push_str("max_real,stable,frequency_hz,damping_ratio\n");
+    text.push_str("max_real,stable,frequency_hz,damping_ratio,error\n");
     let num = |x: f64| {
         if x.is_nan() {
             String::new()
@@ -66,10 +66,14 @@ pub fn sweep(args: &SweepArgs) -> ExitCode {
             text.push_str(&oleo::output::format_f64(*v));
             text.push(',');
         }
+        // A failed point: NaN numbers (empty fields) and its code in `error`.
+        let (stable, error) = match &p.error {
+            Some(d) => (String::new(), d.code.as_str()),
+            None => (u8::from(p.stable).to_string(), ""),
+        };
         text.push_str(&format!(
-            "{},{},{},{}\n",
+            "{},{stable},{},{},{error}\n",
             num(p.max_real),
-            u8::from(p.stable),
             num(p.frequency_hz),
             num(p.damping_ratio)
         ));
@@ -122,9 +126,22 @@ pub fn sweep(args: &SweepArgs) -> ExitCode {
             return report(&oleo::diagnostics::SourceMap::new(), &[e.into()]);
         }
     }
-    let unstable = points.iter().filter(|p| !p.stable).count();
+    if let Some(w) = oleo::sweep::failed_points_warning(&axes, &points) {
+        let (lib, _) = driver::load(&req);
+        warn(&lib.sources, &[w]);
+    }
+    let failed = points.iter().filter(|p| p.error.is_some()).count();
+    let unstable = points
+        .iter()
+        .filter(|p| p.error.is_none() && !p.stable)
+        .count();
+    let failed = if failed > 0 {
+        format!(", {failed} failed")
+    } else {
+        String::new()
+    };
     eprintln!(
-        "{} grid points, {} unstable -> {}",
+        "{} grid points, {} unstable{failed} -> {}",
         points.len(),
         unstable,
         args.out.display()

@@ -50,8 +50,9 @@
 //!
 //! # Not handled (yet)
 //!
-//! `floor`, `ceil`, `integer`, `div`, `mod` and `rem` are evaluated live: they do not
-//! generate events, so the residual has jumps where they change. `sample`, `delay` and
+//! `floor`, `ceil`, `integer`, `div`, `mod` and `rem` are evaluated live here: the
+//! simulation replaces those of varying arguments by event counters before it builds the
+//! graph (`solve::jumps`), so the graph never sees their jumps. `sample`, `delay` and
 //! string expressions are rejected by [`ExprGraph::from_flat`] with an error naming them.
 
 mod build;

@@ -8,6 +8,7 @@
 //! instantiated the same way in hidden package instances and inlined as values.
 
 mod balance;
+mod bounds;
 mod call;
 mod connect;
 mod equations;
@@ -27,6 +28,7 @@ use crate::flat::{self, Expr, FlatModel, ScalarType, Value, VarId};
 use crate::library::{ClassId, Library};
 
 pub use balance::{check_balance, matching_in_order, maximum_matching, Balance};
+pub use bounds::{check_parameter_bounds, format_number, Bounds, Side, PARAMETER_TOLERANCE};
 pub use modifier::{Binding, Mod, Scope};
 
 pub(crate) type InstanceId = usize;

@@ -15,6 +15,7 @@
 
 use std::collections::HashMap;
 
+use crate::ast::BinOp;
 use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::expr::{Env, EvalError, ExprGraph, JacobianEntry, Leaf, NodeId, Sym, Tape};
 use crate::flat::{self, Equation, Expr, FlatModel, StateSelect, VarId, Variability, WhenAction};
@@ -85,6 +86,18 @@ impl Action {
     }
 }
 
+/// A hidden counter holding the integer part of a varying argument (see `jumps`): the
+/// argument and the two relations whose crossings move it.
+#[derive(Debug, Clone)]
+pub struct JumpCounter {
+    pub var: VarId,
+    pub rounding: super::jumps::Rounding,
+    pub arg: NodeId,
+    /// `arg < low(k)` and `arg > high(k)`.
+    pub lower: NodeId,
+    pub upper: NodeId,
+}
+
 /// An `assert` outside `when`: checked after every step.
 #[derive(Debug, Clone)]
 pub struct Check {
@@ -123,6 +136,10 @@ pub struct Dae {
     /// Node of every variable of the original model, for output (None: parameter or
     /// constant, reported from its value).
     pub outputs: Vec<(String, NodeId)>,
+    /// The model variable of each output (an index into `model.variables`).
+    pub output_vars: Vec<VarId>,
+    /// Counters of `floor`, `integer`, ... of varying arguments (events at their jumps).
+    pub jumps: Vec<JumpCounter>,
     /// Start values of the `y` entries.
     pub y_start: Vec<f64>,
     /// Values of known symbols at the start (parameters, discrete starts, inputs).
@@ -228,6 +245,7 @@ impl Dae {
         let start = std::time::Instant::now();
         let (expanded, sampled) = super::sample::expand_samples(flat);
         let expanded = super::inline::inline_functions(&expanded);
+        let (expanded, jump_args) = super::jumps::expand_jumps(&expanded);
         let flat = &expanded;
         let Aliased {
             model: m,
@@ -604,6 +622,31 @@ impl Dae {
             };
             discrete_defs.push((v, flat_to_y(&mut g, other, origin.span)?));
         }
+        let mut jumps = Vec::new();
+        for j in &jump_args {
+            let span = m.variables[j.var].span;
+            let k = Expr::Var(j.var);
+            let add = |a: Expr, b: f64| Expr::binary(BinOp::Add, a, Expr::Real(b));
+            let gt0 = Expr::binary(BinOp::Gt, k.clone(), Expr::Real(0.0));
+            let lt0 = Expr::binary(BinOp::Lt, k.clone(), Expr::Real(0.0));
+            let (low, high) = match j.rounding {
+                super::jumps::Rounding::Floor => (k.clone(), add(k.clone(), 1.0)),
+                super::jumps::Rounding::Ceil => (add(k.clone(), -1.0), k.clone()),
+                super::jumps::Rounding::Trunc => (
+                    Expr::If(vec![(gt0, k.clone())], Box::new(add(k.clone(), -1.0))),
+                    Expr::If(vec![(lt0, k.clone())], Box::new(add(k.clone(), 1.0))),
+                ),
+            };
+            let lower = Expr::binary(BinOp::Lt, j.arg.clone(), low);
+            let upper = Expr::binary(BinOp::Gt, j.arg.clone(), high);
+            jumps.push(JumpCounter {
+                var: j.var,
+                rounding: j.rounding,
+                arg: flat_to_y(&mut g, &j.arg, span)?,
+                lower: flat_to_y(&mut g, &lower, span)?,
+                upper: flat_to_y(&mut g, &upper, span)?,
+            });
+        }
         if !m.algorithms.is_empty() {
             return Err(err(
                 Code::Unsupported,
@@ -614,18 +657,20 @@ impl Dae {
 
         // Output nodes for every non-parameter variable of the original model.
         let mut outputs = Vec::new();
+        let mut output_vars = Vec::new();
         let elim: HashMap<VarId, &Expr> = eliminated.iter().map(|(v, e)| (*v, e)).collect();
         for (v, var) in flat.variables.iter().enumerate() {
             if matches!(
                 var.variability,
                 Variability::Parameter | Variability::Constant
-            ) || var.name.starts_with(super::sample::HIDDEN)
+            ) || var.name.starts_with('$')
             {
                 continue;
             }
             let e = elim.get(&v).map(|e| (*e).clone()).unwrap_or(Expr::Var(v));
             let n = flat_to_y(&mut g, &e, var.span)?;
             outputs.push((var.name.clone(), n));
+            output_vars.push(v);
         }
 
         let y_start: Vec<f64> = y
@@ -650,6 +695,8 @@ impl Dae {
             discrete_defs,
             discrete: split.discrete.clone(),
             outputs,
+            output_vars,
+            jumps,
             y_start,
             known_start: values,
             index,

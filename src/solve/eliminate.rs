@@ -194,6 +194,11 @@ pub fn eliminate_algebraic(dae: &mut Dae) -> usize {
     for k in 0..dae.outputs.len() {
         dae.outputs[k].1 = map(dae, dae.outputs[k].1);
     }
+    for k in 0..dae.jumps.len() {
+        dae.jumps[k].arg = map(dae, dae.jumps[k].arg);
+        dae.jumps[k].lower = map(dae, dae.jumps[k].lower);
+        dae.jumps[k].upper = map(dae, dae.jumps[k].upper);
+    }
     dae.definitions = solved_order
         .iter()
         .filter_map(|&(i, r)| Some((map(dae, def[i]?), dae.origins[r].clone())))
@@ -271,6 +276,9 @@ fn all_roots(dae: &Dae) -> Vec<NodeId> {
     roots.extend(dae.checks.iter().map(|c| c.condition));
     roots.extend(dae.discrete_defs.iter().map(|d| d.1));
     roots.extend(dae.outputs.iter().map(|o| o.1));
+    for j in &dae.jumps {
+        roots.extend([j.arg, j.lower, j.upper]);
+    }
     roots
 }
 

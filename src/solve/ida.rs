@@ -524,6 +524,14 @@ impl<S: DaeSystem> Ida<S> {
         }
     }
 
+    /// The error `IDASolve` gives after [`IdaOptions::max_steps`] steps without reaching
+    /// the output time, for a caller that steps with [`TaskMode::OneStep`] and counts.
+    pub fn too_much_work(&self) -> IdaError {
+        let mut err = self.error(Family::Ida, sys::IDA_TOO_MUCH_WORK, "IDASolve");
+        err.worst_components = self.worst_components();
+        err
+    }
+
     fn root_info(&self) -> Result<Vec<i32>, IdaError> {
         let mut dirs = vec![0 as c_int; self.shared.get().n_roots];
         // SAFETY: `dirs` has one slot per root function, as IDARootInit was told.
@@ -630,15 +638,20 @@ impl<S: DaeSystem> Ida<S> {
         &mut self.shared.get_mut().system
     }
 
-    /// Warnings SUNDIALS issued so far (at most 50 kept), emptied by this call.
-    pub fn take_warnings(&mut self) -> Vec<String> {
+    /// Warnings SUNDIALS issued so far, each distinct one once as `(text, count)` (the
+    /// first text; messages that differ only in their numbers count as one; at most 50
+    /// distinct ones kept), emptied by this call.
+    pub fn take_warnings(&mut self) -> Vec<(String, usize)> {
         let sh = self.shared.get_mut();
+        let mut out: Vec<(String, usize)> = std::mem::take(&mut sh.warnings)
+            .into_iter()
+            .map(|w| (w.text, w.count))
+            .collect();
         if sh.dropped_warnings > 0 {
-            let more = format!("... and {} more warnings", sh.dropped_warnings);
-            sh.warnings.push(more);
+            out.push((format!("... and {} other warnings", sh.dropped_warnings), 1));
             sh.dropped_warnings = 0;
         }
-        std::mem::take(&mut sh.warnings)
+        out
     }
 
     /// Solver counters. Counters that cannot be read are left at zero.

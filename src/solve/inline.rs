@@ -3,8 +3,11 @@
 //! interpreter in the solver's hot loop. Functions with loops, `while`, `break` or
 //! `return`, or that would grow too large, stay calls (see `functions`).
 //!
-//! A function body never generates events (Modelica semantics), so the conditions of
-//! its `if` statements are wrapped in `noEvent`.
+//! A function body does not generate events (Modelica 3.6: only a function annotated
+//! `GenerateEvents = true`, section 18.3, does; oleo ignores that annotation): its relations, the
+//! conditions of its `if` statements and expressions, and its event-generating
+//! built-ins (`floor`, `ceil`, `integer`, `div`, `mod`, `rem`) are wrapped in `noEvent`
+//! when inlined, so the inlined expression behaves as the interpreted call does.
 
 use crate::flat::{Builtin, Equation, Expr, FlatModel, Function, Statement, WhenAction};
 
@@ -122,7 +125,7 @@ fn exec(stmts: &[Statement], env: &mut [Expr]) -> Option<()> {
                 let mut conds = Vec::new();
                 let mut envs = Vec::new();
                 for (c, body) in branches {
-                    conds.push(Expr::Builtin(Builtin::NoEvent, vec![subst(c, env)]));
+                    conds.push(no_event(subst(c, env)));
                     let mut e = env.to_vec();
                     exec(body, &mut e)?;
                     envs.push(e);
@@ -154,14 +157,42 @@ fn exec(stmts: &[Statement], env: &mut [Expr]) -> Option<()> {
     Some(())
 }
 
-/// `e` with function-local variables replaced by their current expressions.
+/// `noEvent(e)`, without wrapping twice.
+fn no_event(e: Expr) -> Expr {
+    match e {
+        Expr::Builtin(Builtin::NoEvent, _) => e,
+        other => Expr::Builtin(Builtin::NoEvent, vec![other]),
+    }
+}
+
+/// `e` with function-local variables replaced by their current expressions, and the
+/// function's own relations and event-generating built-ins under `noEvent` (the
+/// substituted arguments keep theirs).
 fn subst(e: &Expr, env: &[Expr]) -> Expr {
+    use crate::ast::BinOp::{Eq, Ge, Gt, Le, Lt, Ne};
     match e {
         Expr::Var(v) => env.get(*v).cloned().unwrap_or(Expr::Real(f64::NAN)),
         Expr::Unary(op, a) => Expr::Unary(*op, Box::new(subst(a, env))),
         Expr::Binary(op, a, b) => {
-            Expr::Binary(*op, Box::new(subst(a, env)), Box::new(subst(b, env)))
+            let e = Expr::Binary(*op, Box::new(subst(a, env)), Box::new(subst(b, env)));
+            if matches!(op, Lt | Le | Gt | Ge | Eq | Ne) {
+                no_event(e)
+            } else {
+                e
+            }
         }
+        Expr::Builtin(
+            b @ (Builtin::Floor
+            | Builtin::Ceil
+            | Builtin::IntegerOf
+            | Builtin::Div
+            | Builtin::Mod
+            | Builtin::Rem),
+            args,
+        ) => no_event(Expr::Builtin(
+            *b,
+            args.iter().map(|a| subst(a, env)).collect(),
+        )),
         Expr::If(br, o) => Expr::If(
             br.iter()
                 .map(|(c, x)| (subst(c, env), subst(x, env)))

@@ -1,9 +1,11 @@
 pub mod dae;
 pub mod eliminate;
 pub mod functions;
+pub mod guard;
 pub mod ida;
 pub mod init;
 pub mod inline;
+pub mod jumps;
 pub mod runtime;
 pub mod sample;
 pub mod simulate;

@@ -14,6 +14,8 @@ use crate::expr::{NodeId, RelOp};
 use crate::flat::{self, FlatModel};
 
 use super::dae::{Action, Dae};
+use super::guard::Guard;
+pub use super::guard::{CheckBounds, DEFAULT_MAX_ABS};
 use super::ida::{AbsTol, IcMode, Ida, IdaError, IdaOptions, LinearSolver, Step, TaskMode};
 use super::init;
 use super::runtime::{Compiled, Frozen, PreSource, System};
@@ -27,6 +29,10 @@ pub struct SimOptions {
     pub interval: f64,
     pub tolerance: f64,
     pub linear_solver: LinearSolver,
+    /// Variables leaving their `min`/`max`: warn (W301), stop (E306) or ignore.
+    pub check_bounds: CheckBounds,
+    /// Divergence (E305) beyond this many nominal units (non-finite values always).
+    pub max_abs: f64,
 }
 
 impl SimOptions {
@@ -46,6 +52,8 @@ impl SimOptions {
             interval,
             tolerance: tolerance.or(ex.tolerance).unwrap_or(1e-6),
             linear_solver: LinearSolver::Auto,
+            check_bounds: CheckBounds::default(),
+            max_abs: DEFAULT_MAX_ABS,
         }
     }
 }
@@ -69,6 +77,8 @@ pub struct RunStats {
     pub states: usize,
     pub unknowns: usize,
     pub index: u32,
+    /// How many variables left their `min`/`max` (each reported once, W301).
+    pub out_of_bounds: usize,
     /// Warnings of the run (W3xx), in the order they arose.
     pub warnings: Vec<Diagnostic>,
     /// Informational messages (e.g. the model called `terminate()`).
@@ -87,6 +97,8 @@ pub struct Simulation {
     n_outputs: usize,
     /// The output projection's matrix, analysed at the first output row.
     projection: OnceCell<Option<Projection>>,
+    /// Per jump counter: the crossing indices of its lower and upper relation.
+    jump_crossings: Vec<(Option<usize>, Option<usize>)>,
 }
 
 const WHEN: &str = "when";
@@ -95,6 +107,8 @@ const CHECKS: &str = "checks";
 const DISCRETE: &str = "discrete";
 const OUTPUTS: &str = "outputs";
 const INITIAL: &str = "initial";
+const JUMP_ARGS: &str = "jump arguments";
+const JUMP_RELATIONS: &str = "jump relations";
 
 impl Simulation {
     /// Build and compile a flat model, with the explicit algebraic unknowns eliminated
@@ -143,6 +157,11 @@ impl Simulation {
                 super::runtime::DEFINITIONS,
                 dae.definitions.iter().map(|d| d.0).collect(),
             ),
+            (JUMP_ARGS, dae.jumps.iter().map(|j| j.arg).collect()),
+            (
+                JUMP_RELATIONS,
+                dae.jumps.iter().flat_map(|j| [j.lower, j.upper]).collect(),
+            ),
         ];
         let compiled = Compiled::new(&mut dae, &extra).map_err(|e| {
             vec![Diagnostic::new(
@@ -177,7 +196,18 @@ impl Simulation {
         let start = crate::timing::record("compile", start);
         let init = init::prepare(&mut dae, &sys)?;
         crate::timing::record("init-setup", start);
+        let jump_crossings = dae
+            .jumps
+            .iter()
+            .map(|j| {
+                (
+                    dae.graph.crossing_of(j.lower),
+                    dae.graph.crossing_of(j.upper),
+                )
+            })
+            .collect();
         Ok(Simulation {
+            jump_crossings,
             last_state: None,
             n_outputs: outputs.len(),
             dae,
@@ -208,11 +238,12 @@ impl Simulation {
             if let Err(e) = init::solve(&self.init, &self.dae, sys, t0, &mut y, &mut yp) {
                 return Err(self.definition_failure(sys, t0, &y, &yp).unwrap_or(e));
             }
+            let jumped = self.update_jumps(sys, t0, &y, &yp, None);
             self.update_discrete(sys, t0, &y, &yp);
             let now = sys
                 .relations_live(t0, &y, &yp)
                 .unwrap_or_else(|_| held.clone());
-            if now == held && last_held.as_ref() == Some(&now) {
+            if now == held && last_held.as_ref() == Some(&now) && !jumped {
                 break;
             }
             sys.frozen.held = now.clone();
@@ -318,12 +349,29 @@ impl Simulation {
         self.dae.outputs.iter().map(|o| o.0.clone()).collect()
     }
 
-    /// Initialise and integrate, streaming rows to `sink`.
+    /// Initialise and integrate, streaming rows to `sink`. On failure the errors come
+    /// with the warnings the run had issued so far.
     pub fn run(
         &mut self,
         opts: &SimOptions,
         sink: &mut dyn Sink,
     ) -> Result<RunStats, Vec<Diagnostic>> {
+        let mut stats = RunStats::default();
+        match self.run_into(opts, sink, &mut stats) {
+            Ok(()) => Ok(stats),
+            Err(mut errors) => {
+                errors.append(&mut stats.warnings);
+                Err(errors)
+            }
+        }
+    }
+
+    fn run_into(
+        &mut self,
+        opts: &SimOptions,
+        sink: &mut dyn Sink,
+        stats: &mut RunStats,
+    ) -> Result<(), Vec<Diagnostic>> {
         let Some(mut sys) = self.sys.take() else {
             return Err(vec![Diagnostic::new(
                 Code::Solver,
@@ -341,12 +389,10 @@ impl Simulation {
         let start = crate::timing::record("init", start);
         let mut when_prev = self.when_values(&mut sys, t0, &y, &yp);
         sink.header(&self.output_names()).map_err(|d| vec![d])?;
-        let mut stats = RunStats {
-            states: self.dae.y.iter().filter(|e| e.differential).count(),
-            unknowns: n,
-            index: self.dae.index,
-            ..RunStats::default()
-        };
+        stats.states = self.dae.y.iter().filter(|e| e.differential).count();
+        stats.unknowns = n;
+        stats.index = self.dae.index;
+        let mut guard = Guard::new(&self.dae, opts.check_bounds, opts.max_abs, opts.tolerance);
 
         let atol: Vec<f64> = self
             .dae
@@ -367,10 +413,11 @@ impl Simulation {
                 0.01 * opts.tolerance * nominal.abs().max(1e-12)
             })
             .collect();
+        let max_steps = 200_000;
         let ida_opts = IdaOptions {
             rtol: opts.tolerance,
             atol: AbsTol::PerComponent(atol),
-            max_steps: 200_000,
+            max_steps,
             linear_solver: opts.linear_solver,
             id: Some(self.dae.y.iter().map(|e| e.differential).collect()),
             // Algebraic variables follow the states; leaving them out of the error test
@@ -416,21 +463,26 @@ impl Simulation {
             }
         }
         if pending {
-            self.handle_event(
-                &mut ida,
-                t0,
-                &mut y,
-                &mut yp,
-                &mut when_prev,
-                &[],
-                &mut stats,
-            )?;
+            self.handle_event(&mut ida, t0, &mut y, &mut yp, &mut when_prev, &[], stats)?;
         }
+        guard
+            .check_y(&self.dae, t0, &y, &mut stats.warnings)
+            .map_err(|d| vec![d])?;
         let s = ida.system_mut();
-        self.check_asserts(s, t0, &y, &yp, &mut stats)?;
-        self.emit(s, t0, &y, &yp, sink, &mut stats)?;
+        self.check_asserts(s, t0, &y, &yp, stats)?;
+        self.emit(s, t0, &y, &yp, sink, stats, &mut guard)?;
+
+        // IDA steps one at a time, so that every accepted step is checked (bounds,
+        // divergence); output instants the step passed are interpolated (IDAGetDky, what
+        // IDA's own normal mode does).
         let n_out = ((opts.stop - t0) / opts.interval + 1e-9).floor() as usize;
         let mut k = 1;
+        // The solver's time, and whether a step was taken since the last restart (only
+        // then can the step's polynomial be interpolated).
+        let mut t_solver = t0;
+        let mut stepped = false;
+        let mut steps_since_output = 0i64;
+        let (mut yv, mut ypv) = (vec![0.0; n], vec![0.0; n]);
         while k <= n_out + 1 {
             let target = if k <= n_out {
                 t0 + k as f64 * opts.interval
@@ -443,55 +495,119 @@ impl Simulation {
             {
                 break;
             }
-            let step = ida
-                .solve(target, TaskMode::Normal)
-                .map_err(|e| vec![self.ida_failure(&e, e.t)])?;
+            let at_stop = t_solver >= opts.stop;
+            if stepped && (target <= t_solver || at_stop) {
+                let t = target.min(t_solver);
+                if t == t_solver {
+                    yv.copy_from_slice(ida.y());
+                    ypv.copy_from_slice(ida.yp());
+                } else {
+                    ida.dky(t, 0, &mut yv)
+                        .and_then(|()| ida.dky(t, 1, &mut ypv))
+                        .map_err(|e| vec![self.ida_failure(&e, t)])?;
+                }
+                sink.progress(t);
+                let s = ida.system_mut();
+                self.check_asserts(s, t, &yv, &ypv, stats)?;
+                self.emit(s, t, &yv, &ypv, sink, stats, &mut guard)?;
+                steps_since_output = 0;
+                k += 1;
+                continue;
+            }
+            // The last step's end, once the output instants inside it are written (so a
+            // failure there keeps every row before it).
+            if stepped {
+                guard
+                    .check_y(&self.dae, t_solver, ida.y(), &mut stats.warnings)
+                    .map_err(|d| vec![d])?;
+            }
+            let step = match ida.solve(target, TaskMode::OneStep) {
+                Ok(_) if steps_since_output >= max_steps => {
+                    let e = ida.too_much_work();
+                    return Err(vec![self.solver_failure(&e, &guard, t0, ida.y(), ida.yp())]);
+                }
+                Ok(step) => step,
+                Err(e) => return Err(vec![self.solver_failure(&e, &guard, t0, ida.y(), ida.yp())]),
+            };
+            steps_since_output += 1;
             match step {
                 Step::Reached(t) | Step::Stopped(t) => {
-                    let (yv, ypv) = (ida.y().to_vec(), ida.yp().to_vec());
-                    sink.progress(t);
-                    let s = ida.system_mut();
-                    self.check_asserts(s, t, &yv, &ypv, &mut stats)?;
-                    self.emit(s, t, &yv, &ypv, sink, &mut stats)?;
-                    k += 1;
+                    t_solver = t;
+                    stepped = true;
                 }
                 Step::Root(t, dirs) => {
+                    // Output instants before the event, from this step's polynomial.
+                    while k <= n_out {
+                        let tk = t0 + k as f64 * opts.interval;
+                        if tk >= t {
+                            break;
+                        }
+                        ida.dky(tk, 0, &mut yv)
+                            .and_then(|()| ida.dky(tk, 1, &mut ypv))
+                            .map_err(|e| vec![self.ida_failure(&e, tk)])?;
+                        let s = ida.system_mut();
+                        self.check_asserts(s, tk, &yv, &ypv, stats)?;
+                        self.emit(s, tk, &yv, &ypv, sink, stats, &mut guard)?;
+                        steps_since_output = 0;
+                        k += 1;
+                    }
                     stats.events += 1;
-                    let (mut yv, mut ypv) = (ida.y().to_vec(), ida.yp().to_vec());
+                    let (mut ye, mut ype) = (ida.y().to_vec(), ida.yp().to_vec());
                     self.handle_event(
                         &mut ida,
                         t,
-                        &mut yv,
-                        &mut ypv,
+                        &mut ye,
+                        &mut ype,
                         &mut when_prev,
                         &dirs,
-                        &mut stats,
+                        stats,
                     )?;
-                    // An event on an output instant: that row shows the values after it.
-                    if (target - t).abs() <= 1e-10 * t.abs().max(1.0) {
+                    t_solver = t;
+                    stepped = false;
+                    guard
+                        .check_y(&self.dae, t, &ye, &mut stats.warnings)
+                        .map_err(|d| vec![d])?;
+                    // An event at an output instant, or just before it (by rounding): that
+                    // row shows the values after it (as IDA's normal mode has it: a root
+                    // exactly at the output time is returned first).
+                    let target = if k <= n_out {
+                        t0 + k as f64 * opts.interval
+                    } else {
+                        opts.stop
+                    };
+                    if target >= t && target - t <= 1e-10 * t.abs().max(1.0) {
                         let s = ida.system_mut();
-                        self.check_asserts(s, t, &yv, &ypv, &mut stats)?;
-                        self.emit(s, target, &yv, &ypv, sink, &mut stats)?;
+                        self.check_asserts(s, t, &ye, &ype, stats)?;
+                        self.emit(s, target, &ye, &ype, sink, stats, &mut guard)?;
+                        steps_since_output = 0;
                         k += 1;
                     }
                 }
             }
         }
         crate::timing::record("integrate", start);
-        let (tf, yf, ypf) = (ida.t(), ida.y().to_vec(), ida.yp().to_vec());
+        let (tf, yf, ypf) = (t_solver, ida.y().to_vec(), ida.yp().to_vec());
         self.last_state = Some(OperatingState::capture(ida.system(), tf, &yf, &ypf));
         let st = ida.stats();
         stats.steps += st.steps;
         stats.residual_evals += st.residual_evals;
         stats.jacobian_evals += st.jacobian_evals;
-        stats.warnings.extend(
-            ida.take_warnings()
-                .into_iter()
-                .map(|w| Diagnostic::new(Code::SolverWarning, w)),
-        );
-        Ok(stats)
+        stats.out_of_bounds = guard.violated;
+        stats
+            .warnings
+            .extend(ida.take_warnings().into_iter().map(|(w, count)| {
+                let text = if count > 1 {
+                    format!("{w} (issued {count} times)")
+                } else {
+                    w
+                };
+                Diagnostic::new(Code::SolverWarning, text)
+            }));
+        Ok(())
     }
 
+    /// Write one result row (projected onto the equations), after checking it.
+    #[allow(clippy::too_many_arguments)]
     fn emit(
         &self,
         sys: &mut System,
@@ -500,6 +616,7 @@ impl Simulation {
         yp: &[f64],
         sink: &mut dyn Sink,
         stats: &mut RunStats,
+        guard: &mut Guard,
     ) -> Result<(), Vec<Diagnostic>> {
         let (y, yp) = &project(&self.dae, sys, &self.projection, t, y, yp);
         if let Some((k, value)) = sys.failed_definition(t, y, yp) {
@@ -526,13 +643,11 @@ impl Simulation {
             return Err(vec![d.with_help("a finite escape time, a singularity or a discontinuity without an event are the usual causes; the results up to this time were written")]);
         }
         let mut out = vec![0.0; self.n_outputs];
-        if let Err(e) = sys.eval_extra(OUTPUTS, t, y, yp, &mut out) {
-            // Keep going: a non-finite output is reported as such in the file.
-            stats.warnings.push(Diagnostic::new(
-                Code::SolverWarning,
-                format!("at t = {t}: {e}"),
-            ));
-        }
+        // A non-finite value is divergence, which the guard reports with its name.
+        let _ = sys.eval_extra(OUTPUTS, t, y, yp, &mut out);
+        guard
+            .check_row(&self.dae, t, &out, &mut stats.warnings)
+            .map_err(|d| vec![d])?;
         sink.row(t, &out).map_err(|d| vec![d])?;
         stats.rows += 1;
         Ok(())
@@ -579,6 +694,51 @@ impl Simulation {
         let mut out = vec![0.0; self.when_nodes.len()];
         let _ = sys.eval_extra(WHEN, t, y, yp, &mut out);
         out.iter().map(|v| *v != 0.0).collect()
+    }
+
+    /// Move the jump counters (see `jumps`): at the start (`dirs` `None`) to the integer
+    /// part of their argument; at an event one step in the direction IDA found their
+    /// crossing (`dirs`, by crossing index; empty after the first round of an event
+    /// iteration), or to the integer part if the argument is clearly outside. Returns
+    /// whether any changed.
+    fn update_jumps(
+        &self,
+        sys: &mut System,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        dirs: Option<&[i32]>,
+    ) -> bool {
+        if self.dae.jumps.is_empty() {
+            return false;
+        }
+        let mut args = vec![f64::NAN; self.dae.jumps.len()];
+        let _ = sys.eval_extra(JUMP_ARGS, t, y, yp, &mut args);
+        let known: std::collections::HashMap<usize, f64> = sys
+            .compiled
+            .known_vars
+            .iter()
+            .copied()
+            .zip(sys.known().iter().copied())
+            .collect();
+        let mut changed = false;
+        for ((j, &(lower, upper)), x) in self.dae.jumps.iter().zip(&self.jump_crossings).zip(args) {
+            let k = known.get(&j.var).copied().unwrap_or(0.0);
+            let new = match dirs {
+                None if x.is_finite() => j.rounding.apply(x),
+                None => k,
+                Some(d) => {
+                    let dir = |c: Option<usize>| c.and_then(|i| d.get(i)).copied().unwrap_or(0);
+                    let tol = 1e-9 * (1.0 + x.abs());
+                    j.rounding
+                        .after_event(k, x, dir(upper) > 0, dir(lower) < 0, tol)
+                }
+            };
+            if new != k {
+                changed |= set_known(sys, j.var, new);
+            }
+        }
+        changed
     }
 
     /// Discrete variables defined by equations: evaluate in order (a few passes for
@@ -652,7 +812,7 @@ impl Simulation {
                 }
             })
             .collect();
-        for _iteration in 0..50 {
+        for iteration in 0..50 {
             let sys = ida.system_mut();
             self.set_pre(sys, y);
             let mut held = sys.relations_live(t, y, yp).map_err(|e| {
@@ -674,6 +834,9 @@ impl Simulation {
             }
             let held_changed = held != sys.frozen.held;
             sys.frozen.held = held;
+            // Integer parts first: `when integer(time/T) > pre(c)` sees the new value.
+            let dirs = if iteration == 0 { roots } else { &[] };
+            let jumped = self.update_jumps(sys, t, y, yp, Some(dirs));
             let conds = self.when_values(sys, t, y, yp);
             let mut actions = vec![0.0; self.action_nodes.len()];
             let _ = sys.eval_extra(ACTIONS, t, y, yp, &mut actions);
@@ -740,18 +903,41 @@ impl Simulation {
             stats.jacobian_evals += st.jacobian_evals;
             ida.reinit(t, y, yp)
                 .map_err(|e| vec![self.ida_failure(&e, t)])?;
-            if held_changed || fired || discrete_changed || reinit {
+            if held_changed || fired || discrete_changed || reinit || jumped {
                 let dt = (t.abs().max(1.0)) * 1e-6;
                 ida.calc_ic(IcMode::YaYdpInit, t + dt)
                     .map_err(|e| vec![self.ida_failure(&e, t)])?;
                 y.copy_from_slice(ida.y());
                 yp.copy_from_slice(ida.yp());
             }
-            if !(held_changed || fired || discrete_changed) {
+            if !(held_changed || fired || discrete_changed || jumped) {
                 return Ok(());
             }
         }
         Err(vec![Diagnostic::new(Code::Solver, format!("event iteration at t = {t} did not settle after 50 rounds (chattering or an inconsistent when/if logic)"))])
+    }
+
+    /// A failed step: divergence (E305) if the solution was escaping to infinity, else
+    /// the solver's failure (E303).
+    fn solver_failure(
+        &self,
+        e: &IdaError,
+        guard: &Guard,
+        t0: f64,
+        y: &[f64],
+        yp: &[f64],
+    ) -> Diagnostic {
+        let Some(mut d) = guard.escape(&self.dae, t0, e.t, y, yp) else {
+            return self.ida_failure(e, e.t);
+        };
+        d = d.note(format!(
+            "the solver stopped: {} ({})",
+            e.message, e.flag_name
+        ));
+        if let Some(m) = &e.residual_message {
+            d = d.note(format!("model: {m}"));
+        }
+        d
     }
 
     fn ida_failure(&self, e: &IdaError, t: f64) -> Diagnostic {

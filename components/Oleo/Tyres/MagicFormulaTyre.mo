@@ -6,7 +6,7 @@ model MagicFormulaTyre
     kappa = -0.15*a^2*K_y,
     alpha(start = alpha_0, fixed = true));
 
-  parameter SI.Force F_z = 9000 "Vertical tyre force (> 0)";
+  parameter SI.Force F_z(min = 0) = 9000 "Vertical tyre force (> 0)";
   parameter Oleo.Tyres.Data.MagicFormulaLateral coefficients
     "Magic Formula coefficients (defaults: the Magic Formula counterpart of Somieski's tyre)";
   parameter SI.Angle alpha_0 = 0 "Initial slip angle";

@@ -5,7 +5,7 @@ model StringTyre
   extends Oleo.Tyres.Interfaces.PartialCasterTyre(
     kappa = -0.15*a^2*c_Fa*F_z);
 
-  parameter SI.Force F_z = 9000 "Vertical tyre force";
+  parameter SI.Force F_z(min = 0) = 9000 "Vertical tyre force";
   parameter Real c_Fa(unit = "1/rad") = 20 "Side force derivative per unit vertical force, dF_y/dalpha / F_z at alpha = 0";
   parameter Real c_Ma(unit = "m/rad") = -2 "Self-aligning moment derivative per unit vertical force, dM_z/dalpha / F_z at alpha = 0";
   parameter SI.Angle zeta = 5*Modelica.Constants.pi/180 "Limit angle of the side force: F_y saturates for |alpha| >= zeta";

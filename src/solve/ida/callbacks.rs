@@ -19,8 +19,54 @@ use super::jacobian::{CompiledPattern, JacobianSink};
 use super::owners::{slice_of, slice_of_mut};
 use super::{DaeSystem, ResidualError};
 
-/// Warnings kept per solver; later ones are counted but dropped.
+/// Distinct warnings kept per solver; later new ones are counted but dropped.
 const MAX_WARNINGS: usize = 50;
+
+/// One distinct SUNDIALS warning: its first text and how often it (or the same text with
+/// other numbers, such as another time) was issued.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Warning {
+    key: String,
+    pub(crate) text: String,
+    pub(crate) count: usize,
+}
+
+/// The text with every number replaced by `#`: messages that differ only in the time or
+/// a value are the same warning.
+fn warning_key(text: &str) -> String {
+    let mut key = String::with_capacity(text.len());
+    let mut in_number = false;
+    for c in text.chars() {
+        let numeric = c.is_ascii_digit() || (in_number && matches!(c, '.' | 'e' | 'E' | '-' | '+'));
+        if numeric {
+            if !in_number {
+                key.push('#');
+            }
+            in_number = true;
+        } else {
+            in_number = false;
+            key.push(c);
+        }
+    }
+    key
+}
+
+/// Record a warning: counted with an earlier one of the same kind, else kept (up to
+/// [`MAX_WARNINGS`] distinct ones) or counted as dropped.
+pub(crate) fn add_warning(warnings: &mut Vec<Warning>, dropped: &mut usize, text: String) {
+    let key = warning_key(&text);
+    if let Some(w) = warnings.iter_mut().find(|w| w.key == key) {
+        w.count += 1;
+    } else if warnings.len() < MAX_WARNINGS {
+        warnings.push(Warning {
+            key,
+            text,
+            count: 1,
+        });
+    } else {
+        *dropped += 1;
+    }
+}
 
 /// Which matrix the Jacobian trampoline fills.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,7 +87,7 @@ pub(crate) struct Shared<S> {
     pub(crate) last_callback_error: Option<String>,
     /// The most recent error message SUNDIALS itself produced.
     pub(crate) last_sundials_error: Option<String>,
-    pub(crate) warnings: Vec<String>,
+    pub(crate) warnings: Vec<Warning>,
     pub(crate) dropped_warnings: usize,
 }
 
@@ -259,11 +305,7 @@ pub(crate) unsafe extern "C" fn error_handler<S>(
         };
         let text = format!("[{}] {}: {}", c_text(module), c_text(function), c_text(msg));
         if error_code == sys::IDA_WARNING {
-            if sh.warnings.len() < MAX_WARNINGS {
-                sh.warnings.push(text);
-            } else {
-                sh.dropped_warnings += 1;
-            }
+            add_warning(&mut sh.warnings, &mut sh.dropped_warnings, text);
         } else {
             sh.last_sundials_error = Some(text);
         }
@@ -277,5 +319,41 @@ unsafe fn c_text(p: *const c_char) -> String {
         String::from("?")
     } else {
         CStr::from_ptr(p).to_string_lossy().trim().to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The same message at other times is one warning with a count; another message is
+    /// another warning.
+    #[test]
+    fn warnings_are_counted_by_kind() {
+        let (mut w, mut dropped) = (Vec::new(), 0);
+        for t in ["0.5", "1.25e-3", "7"] {
+            add_warning(
+                &mut w,
+                &mut dropped,
+                format!("At t = {t}, too much accuracy requested."),
+            );
+        }
+        add_warning(
+            &mut w,
+            &mut dropped,
+            "some root functions identically 0".into(),
+        );
+        add_warning(
+            &mut w,
+            &mut dropped,
+            "some root functions identically 0".into(),
+        );
+        assert_eq!(w.len(), 2);
+        assert_eq!(
+            (w[0].text.as_str(), w[0].count),
+            ("At t = 0.5, too much accuracy requested.", 3)
+        );
+        assert_eq!(w[1].count, 2);
+        assert_eq!(dropped, 0);
     }
 }

@@ -24,10 +24,8 @@ equation
   T_start = startTime + k*period, k = 0, 1, ... (the start of the current period)
 </pre>
 <p>The MSL counts periods with <code>integer((time - startTime)/period)</code> in a
-<code>when</code> condition and an <code>initial algorithm</code>; oleo does not locate the
-jumps of <code>integer()</code> / <code>floor()</code> of time as events (the step size collapses
-at the jump), so the period starts are the time events of <code>sample(startTime, period)</code>
-here and <code>count</code> is the number of periods started (the pulse is on while
+<code>when</code> condition and an <code>initial algorithm</code>; here the period starts
+are the events of <code>sample(startTime, period)</code>, which needs no initial algorithm, and <code>count</code> is the number of periods started (the pulse is on while
 <code>count &lt;= nperiod</code>). The pulse end is a state event of the relation
 <code>time &lt; T_start + T_width</code>.</p>
 </html>"));

@@ -5,8 +5,8 @@ package Data "Parameter records of the tyres"
     import SI = Oleo.Units;
 
     // Nominal values (.tir names FNOMIN, UNLOADED_RADIUS)
-    parameter SI.Force F_z0 = 9000 "Nominal (rated) vertical load F'_z0 (FNOMIN)";
-    parameter SI.Length R0 = 0.5 "Unloaded tyre radius (UNLOADED_RADIUS); scales the trail D_t and the residual moment D_r";
+    parameter SI.Force F_z0(min = 0) = 9000 "Nominal (rated) vertical load F'_z0 (FNOMIN)";
+    parameter SI.Length R0(min = 0) = 0.5 "Unloaded tyre radius (UNLOADED_RADIUS); scales the trail D_t and the residual moment D_r";
 
     // Lateral force, pure side slip
     parameter Real pCy1 = 1.3 "Shape factor C_y";
