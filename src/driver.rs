@@ -96,7 +96,8 @@ pub fn load(req: &ModelRequest) -> (Library, Result<ClassId, Vec<Diagnostic>>) {
     (lib, chosen)
 }
 
-/// Load, choose and flatten. The library is returned for rendering diagnostics.
+/// Load, choose and flatten, then check the parameters against their `min`/`max`
+/// (E213). The library is returned for rendering diagnostics.
 pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Diagnostic>>) {
     let start = std::time::Instant::now();
     let (mut lib, chosen) = load(req);
@@ -113,9 +114,13 @@ pub fn flatten_request(req: &ModelRequest) -> (Library, Result<FlatModel, Vec<Di
     let start = crate::timing::record("flatten", start);
     let flat = match flat {
         Ok(mut f) if lib.load_errors.is_empty() => {
+            // Values outside their declared min/max are user errors, whatever runs next.
+            let out_of_bounds = flatten::check_parameter_bounds(&f);
             let found = check_units(&f, req.units);
             crate::timing::record("units", start);
-            if found.iter().any(|d| !d.is_warning()) {
+            if !out_of_bounds.is_empty() {
+                Err(out_of_bounds)
+            } else if found.iter().any(|d| !d.is_warning()) {
                 Err(found)
             } else {
                 f.warnings.extend(found);

@@ -285,8 +285,8 @@ fn first_code(stderr: &str) -> Option<String> {
         if is_code(t) {
             return Some(t.to_string());
         }
-        if let Some(i) = t.find("error[E") {
-            let c = &t[i + 6..];
+        // A plain `error[E902]: ...` line (not one quoted inside another's note).
+        if let Some(c) = t.strip_prefix("error[") {
             if let Some(end) = c.find(']') {
                 if is_code(&c[..end]) {
                     return Some(c[..end].to_string());
@@ -330,13 +330,16 @@ fn reports_by_code(stderr: &str) -> Vec<(String, String)> {
     out
 }
 
+/// The row count and the last row's first field: the time of a simulation's CSV, the
+/// first axis of a sweep's map.
 fn last_csv_time(path: &Path) -> Result<(usize, f64), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("the CSV `{}` was not kept: {e}", path.display()))?;
     let mut lines = text.lines();
     let header = lines.next().unwrap_or("");
-    if !header.starts_with("time,") && header != "time" {
-        return Err(format!("CSV header `{header}` does not start with `time`"));
+    let first = header.split(',').next().unwrap_or("");
+    if first.is_empty() {
+        return Err(format!("CSV header `{header}` has no first column"));
     }
     let rows: Vec<&str> = lines.filter(|l| !l.trim().is_empty()).collect();
     let last = rows.last().ok_or("the CSV has no rows")?;

@@ -118,7 +118,11 @@ fn plot_labels_and_values_are_in_display_units() {
     let d = scratch("plot");
     let fig = d.join("f.svg");
     let fig_s = fig.to_string_lossy().to_string();
-    simulate(&d.join("r.csv"), &["--plot", &fig_s]);
+    // Without --vars the plot shows only the states (x): name the signals.
+    simulate(
+        &d.join("r.csv"),
+        &["--plot", &fig_s, "--vars", "phi,p,T,Q,x"],
+    );
     let svg = std::fs::read_to_string(&fig).expect("figure");
     let texts: Vec<String> = svg
         .split("<text")

@@ -91,7 +91,10 @@ pub fn linearize(args: &LinearizeArgs) -> ExitCode {
                 None,
             );
             match sim.run(&opts, &mut NullSink) {
-                Ok(_) => sim.last_state.clone(),
+                Ok(stats) => {
+                    warn(&lib.sources, &stats.warnings);
+                    sim.last_state.clone()
+                }
                 Err(errs) => return report(&lib.sources, &errs),
             }
         }

@@ -384,7 +384,10 @@ fn held_after_initialisation(m: &FlatModel, unknown: &[bool], rows: &mut Vec<Row
             added[v] = true;
             rows.push(Row {
                 label: format!("{} := ... ({what}; held afterwards)", m.variables[v].name),
-                span: Some(span),
+                origin: Origin {
+                    span,
+                    context: String::new(),
+                },
                 vars: vec![v],
             });
         }

@@ -1,10 +1,12 @@
 pub mod dae;
 pub mod eliminate;
 pub mod functions;
+pub mod guard;
 pub mod ida;
 pub mod init;
 pub mod initial_algorithm;
 pub mod inline;
+pub mod jumps;
 pub mod runtime;
 pub mod sample;
 pub mod simulate;
