@@ -78,6 +78,15 @@ fn pendulum_started_at_the_bottom_with_a_vanishing_constraint_gradient_initialis
 }
 
 #[test]
+fn horizontal_pendulum_runs_on_its_constraint_and_matches_the_reference() {
+    // The case: it used to fail with E302 (singular initial Jacobian) although
+    // the start satisfies every equation. It falls from rest through the bottom.
+    let r = run("tests/sim/PendulumHorizontal.mo");
+    assert_eq!((r.col("x")[0], r.col("y")[0]), (1.0, 0.0));
+    pendulum_matches(&r, "pendulum_horizontal.csv");
+}
+
+#[test]
 fn horizontal_pendulum_initialises_on_both_linear_paths() {
     // x = L fixed, y = 0, vy = 0 fixed: consistent, with the constraint's gradient in y
     // zero. The initial point is exact: at rest, the rod slack (F = 0), falling with g.
