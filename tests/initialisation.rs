@@ -80,10 +80,83 @@ fn pendulum_started_at_the_bottom_with_a_vanishing_constraint_gradient_initialis
 #[test]
 fn horizontal_pendulum_runs_on_its_constraint_and_matches_the_reference() {
     // The case: it used to fail with E302 (singular initial Jacobian) although
-    // the start satisfies every equation. It falls from rest through the bottom.
+    // the start satisfies every equation. It falls from rest through the bottom to the
+    // other horizontal and back, so no one pair of states serves the whole run: y is
+    // the state at the start (x^2 + y^2 = L^2 cannot give y from x there), x at the
+    // bottom. The run re-selects its states where the old choice degrades.
     let r = run("tests/sim/PendulumHorizontal.mo");
     assert_eq!((r.col("x")[0], r.col("y")[0]), (1.0, 0.0));
     pendulum_matches(&r, "pendulum_horizontal.csv");
+}
+
+#[test]
+fn horizontal_pendulum_switches_its_states_at_each_bottom_and_each_horizontal() {
+    // Period of a 90-degree pendulum: 4 K(sin 45°) sqrt(L/g) = 7.4163 * 0.31928 = 2.368 s;
+    // in 5 s it passes the bottom and a horizontal 4 times each: 8 re-selections, the
+    // states alternating between (x, vx) and (y, vy).
+    let (lib, flat) = flatten("tests/sim/PendulumHorizontal.mo", None, &[]);
+    let mut sim = Simulation::new(&flat).unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
+    let opts = SimOptions::from_experiment(&flat.experiment, None, None, None);
+    let mut mem = Memory::default();
+    let stats = sim
+        .run(&opts, &mut mem)
+        .unwrap_or_else(|e| panic!("{}", render(&lib, &e)));
+    let switches: Vec<&String> = stats
+        .notes
+        .iter()
+        .filter(|n| n.contains("dynamic state selection"))
+        .collect();
+    assert_eq!(switches.len(), 8, "{:#?}", stats.notes);
+    for (k, note) in switches.iter().enumerate() {
+        let now = if k % 2 == 0 {
+            "states x, vx"
+        } else {
+            "states y, vy"
+        };
+        assert!(note.contains(now), "switch {k}: {note}");
+    }
+    // The first switch: where x falls below 0.1 L on the way to the bottom.
+    let t_switch: f64 = switches[0]
+        .strip_prefix("t = ")
+        .and_then(|s| s.split(':').next())
+        .and_then(|s| s.parse().ok())
+        .expect("the time of the first switch");
+    let k = mem
+        .time
+        .iter()
+        .position(|&t| t >= t_switch)
+        .expect("a row after the switch");
+    let x = mem.col("x");
+    let (t0, t1) = (mem.time[k - 1], mem.time[k]);
+    let x_switch = x[k - 1] + (x[k] - x[k - 1]) * (t_switch - t0) / (t1 - t0);
+    // The acceleration level's Jacobian in (der(der(x)), der(der(y)), der(vx), der(vy)):
+    // rows (2x, 2y, 0, 0), (1, 0, -1, 0), (0, 1, 0, -1). Its four 3-column minors are 2x,
+    // 2y, 2x, 2y, so with x the dummy the quality is |2x| / sqrt(8 L^2) = |x| / (sqrt(2) L):
+    // the switch is at the step where x falls below 0.1 sqrt(2) = 0.1414 (a step is
+    // about 4 ms there, 0.02 L).
+    assert!(
+        (0.12..0.1415).contains(&x_switch),
+        "x at the first switch (t = {t_switch}): {x_switch}"
+    );
+    // Through the binary: exit 0 and the switches said on stderr.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_oleo"))
+        .args([
+            "simulate",
+            "tests/sim/PendulumHorizontal.mo",
+            "--quiet",
+            "-o",
+        ])
+        .arg(std::env::temp_dir().join("oleo-pendulum-horizontal.csv"))
+        .current_dir(root())
+        .output()
+        .expect("run oleo");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert_eq!(
+        stderr.matches("dynamic state selection").count(),
+        8,
+        "{stderr}"
+    );
 }
 
 #[test]

@@ -117,6 +117,24 @@ pub struct JumpCounter {
     pub upper: NodeId,
 }
 
+/// Largest level (differentiated equations) whose state selection is watched at run time.
+const MAX_WATCHED_LEVEL: usize = 40;
+
+/// A level of the dummy-derivative selection whose Jacobian varies along the solution
+/// (a pendulum's `2 x`, `2 y`): watched during a run, which re-selects when the chosen
+/// columns become ill-conditioned (dynamic state selection by restart).
+#[derive(Debug, Clone)]
+pub struct WatchedLevel {
+    /// Number of differentiated equations (rows of the level's Jacobian).
+    pub rows: usize,
+    /// The candidate derivatives (columns), by name for messages.
+    pub names: Vec<String>,
+    /// The columns chosen as dummies.
+    pub chosen: Vec<usize>,
+    /// Nonzero entries `(row, column, ∂residual/∂candidate)` as expressions of y.
+    pub entries: Vec<(usize, usize, NodeId)>,
+}
+
 /// An `assert` outside `when`: checked after every step.
 #[derive(Debug, Clone)]
 pub struct Check {
@@ -185,6 +203,8 @@ pub struct Dae {
     /// solving order: the value's node and the equation it was solved from. Checked for
     /// non-finite values so a failure still names that equation.
     pub definitions: Vec<(NodeId, ResidualOrigin)>,
+    /// The state selection's levels watched during a run (see [`WatchedLevel`]).
+    pub selection_levels: Vec<WatchedLevel>,
 }
 
 impl Dae {
@@ -303,11 +323,21 @@ impl Dae {
     /// discrete variables, or algebraic ones solved explicitly) gets a hidden constant
     /// state, [`CLOCK`], so that IDA has a system to step.
     pub fn build(flat: &FlatModel) -> Result<Dae, Vec<Diagnostic>> {
-        let dae = Dae::build_model(flat)?;
+        Dae::build_selecting_at(flat, None)
+    }
+
+    /// As [`Dae::build`], with the dummy derivatives chosen at the point `at` (a value per
+    /// variable of the model, as [`Dae::model`] numbers them) instead of the start values:
+    /// a run whose state selection degrades is rebuilt with this at its current point.
+    pub fn build_selecting_at(
+        flat: &FlatModel,
+        at: Option<&[f64]>,
+    ) -> Result<Dae, Vec<Diagnostic>> {
+        let dae = Dae::build_model(flat, at)?;
         if !dae.y.is_empty() {
             return Ok(dae);
         }
-        Dae::build_model(&with_clock(flat))
+        Dae::build_model(&with_clock(flat), None)
     }
 
     /// Is `y[i]` hidden (the [`CLOCK`] of a model without states)?
@@ -322,7 +352,7 @@ impl Dae {
             .collect()
     }
 
-    fn build_model(flat: &FlatModel) -> Result<Dae, Vec<Diagnostic>> {
+    fn build_model(flat: &FlatModel, at: Option<&[f64]>) -> Result<Dae, Vec<Diagnostic>> {
         let start = std::time::Instant::now();
         let (expanded, sampled) = super::sample::expand_samples(flat);
         let expanded = super::inline::inline_functions(&expanded);
@@ -436,10 +466,11 @@ impl Dae {
             .vars
             .iter()
             .map(|&(u, k)| {
-                if k == 0 {
-                    values[split.unknowns[u]]
-                } else {
-                    0.0
+                let v = split.unknowns[u];
+                match (k, at) {
+                    (0, Some(at)) => at.get(v).copied().unwrap_or(values[v]),
+                    (0, None) => values[v],
+                    _ => 0.0,
                 }
             })
             .collect();
@@ -464,9 +495,18 @@ impl Dae {
                 StateSelect::Prefer => 1,
                 StateSelect::Always => 2,
             };
-            4 * ss + 2 * i32::from(var.fixed == Some(true))
+            // A fixed start favours a state at the start; later (a re-selection during
+            // the run) only stateSelect and the Jacobian count.
+            4 * ss + 2 * i32::from(var.fixed == Some(true) && at.is_none())
         };
-        let selection = dummy::select_dummies(&st, &mut jac, &preference).map_err(|e| {
+        // At the start, the cheap ordered choice; re-selecting during a run, the
+        // best-conditioned one at that point.
+        let pivoting = if at.is_some() {
+            dummy::Pivoting::Complete
+        } else {
+            dummy::Pivoting::Ordered
+        };
+        let selection = dummy::select_dummies_with(&st, &mut jac, &preference, pivoting).map_err(|e| {
             let eqs: Vec<String> = e.equations.iter().map(|x| m.equation_text(&m.equations[split.equations[st.eq_origin[*x].0]], "").trim().to_string()).collect();
             let mut d = Diagnostic::new(Code::Singular, "no set of states makes the differentiated constraints solvable at the start values (singular Jacobian in the dummy-derivative selection)");
             for t in eqs {
@@ -574,6 +614,58 @@ impl Dae {
                 ),
                 Span::default(),
             ));
+        }
+
+        // The levels whose choice depends on the point (some Jacobian entry is not
+        // constant), watched during a run; entries as expressions of y.
+        let mut selection_levels = Vec::new();
+        for level in &selection.levels {
+            if level.candidates.len() <= level.equations.len()
+                || level.equations.len() > MAX_WATCHED_LEVEL
+            {
+                continue;
+            }
+            let mut entries = Vec::new();
+            let mut varying = false;
+            for (r, &e) in level.equations.iter().enumerate() {
+                for (c, &v) in level.candidates.iter().enumerate() {
+                    if !st.eqs[e].contains(&v) {
+                        continue;
+                    }
+                    let Ok(d) = g.diff(residual[e], lay.node(v)) else {
+                        continue;
+                    };
+                    // Varying: it depends on an unknown (a node symbol) or on time.
+                    varying |= g.uses_time(d)
+                        || g.support(d).iter().any(|l| match l {
+                            Leaf::Sym(x) => (x.0 as usize) < st.vars.len(),
+                            _ => true,
+                        });
+                    entries.push((r, c, to_y(&mut g, d)));
+                }
+            }
+            if !varying {
+                continue;
+            }
+            let chosen = level
+                .chosen
+                .iter()
+                .filter_map(|v| level.candidates.iter().position(|c| c == v))
+                .collect();
+            let names = level
+                .candidates
+                .iter()
+                .map(|&v| {
+                    let (u, k) = st.vars[v];
+                    derivative_name(&m.variables[split.unknowns[u]].name, k)
+                })
+                .collect();
+            selection_levels.push(WatchedLevel {
+                rows: level.equations.len(),
+                names,
+                chosen,
+                entries,
+            });
         }
 
         // Map a flat expression of the alias-free model onto y leaves.
@@ -835,6 +927,7 @@ impl Dae {
             index,
             jacobians: HashMap::new(),
             definitions: Vec::new(),
+            selection_levels,
         })
     }
 

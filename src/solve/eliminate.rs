@@ -200,6 +200,12 @@ pub fn eliminate_algebraic(dae: &mut Dae) -> usize {
     for k in 0..dae.outputs.len() {
         dae.outputs[k].1 = map(dae, dae.outputs[k].1);
     }
+    for l in 0..dae.selection_levels.len() {
+        for k in 0..dae.selection_levels[l].entries.len() {
+            let node = dae.selection_levels[l].entries[k].2;
+            dae.selection_levels[l].entries[k].2 = map(dae, node);
+        }
+    }
     for k in 0..dae.jumps.len() {
         dae.jumps[k].arg = map(dae, dae.jumps[k].arg);
         dae.jumps[k].lower = map(dae, dae.jumps[k].lower);
@@ -286,6 +292,9 @@ fn all_roots(dae: &Dae) -> Vec<NodeId> {
     roots.extend(dae.outputs.iter().map(|o| o.1));
     for j in &dae.jumps {
         roots.extend([j.arg, j.lower, j.upper]);
+    }
+    for l in &dae.selection_levels {
+        roots.extend(l.entries.iter().map(|e| e.2));
     }
     roots
 }

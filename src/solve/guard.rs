@@ -170,6 +170,27 @@ impl Guard {
         }
     }
 
+    /// Take over what `old` (the guard of the same run before its DAE was rebuilt) has
+    /// reported, by variable name, so nothing is reported twice.
+    pub fn carry_over(&mut self, old: &Guard) {
+        let mut group_of = std::collections::HashMap::new();
+        for (g, names) in self.group_names.iter().enumerate() {
+            for n in names {
+                group_of.insert(n.as_str(), g);
+            }
+        }
+        for (g, names) in old.group_names.iter().enumerate() {
+            if old.reported.get(g).copied().unwrap_or(false) {
+                for n in names {
+                    if let Some(&k) = group_of.get(n.as_str()) {
+                        self.reported[k] = true;
+                    }
+                }
+            }
+        }
+        self.violated = old.violated;
+    }
+
     /// Check IDA's unknowns after an accepted step.
     pub fn check_y(
         &mut self,

@@ -102,7 +102,17 @@ pub struct Simulation {
     projection: OnceCell<Option<Projection>>,
     /// Per jump counter: the crossing indices of its lower and upper relation.
     jump_crossings: Vec<(Option<usize>, Option<usize>)>,
+    /// Whether explicit algebraic unknowns were eliminated (kept for a rebuild).
+    eliminate: bool,
+    /// The selection quality below which the run re-selects its states (lowered after a
+    /// re-selection that could not do better, so it is not retried at every step).
+    reselect_below: f64,
 }
+
+/// A watched state selection is replaced when its chosen columns keep less than this
+/// share of the level's Jacobian volume (`|det B| / sqrt(det J Jᵀ)`, 1 at best; a
+/// pendulum's `|x| / L` when `x` is the dummy).
+const RESELECT_BELOW: f64 = 0.1;
 
 const WHEN: &str = "when";
 const ACTIONS: &str = "actions";
@@ -113,6 +123,7 @@ const INITIAL: &str = "initial";
 const INITIAL_DISCRETE: &str = "initial-discrete";
 const JUMP_ARGS: &str = "jump arguments";
 const JUMP_RELATIONS: &str = "jump relations";
+const SELECTION: &str = "state selection";
 
 impl Simulation {
     /// Build and compile a flat model, with the explicit algebraic unknowns eliminated
@@ -128,7 +139,17 @@ impl Simulation {
         flat: &FlatModel,
         eliminate: bool,
     ) -> Result<Simulation, Vec<Diagnostic>> {
-        let mut dae = Dae::build(flat)?;
+        Simulation::selecting_at(flat, eliminate, None)
+    }
+
+    /// Build and compile with the dummy derivatives chosen at `at` (a value per model
+    /// variable; `None`: the start values), see [`Dae::build_selecting_at`].
+    fn selecting_at(
+        flat: &FlatModel,
+        eliminate: bool,
+        at: Option<&[f64]>,
+    ) -> Result<Simulation, Vec<Diagnostic>> {
+        let mut dae = Dae::build_selecting_at(flat, at)?;
         if eliminate {
             let start = std::time::Instant::now();
             super::eliminate::eliminate_algebraic(&mut dae);
@@ -168,6 +189,13 @@ impl Simulation {
             (
                 JUMP_RELATIONS,
                 dae.jumps.iter().flat_map(|j| [j.lower, j.upper]).collect(),
+            ),
+            (
+                SELECTION,
+                dae.selection_levels
+                    .iter()
+                    .flat_map(|l| l.entries.iter().map(|e| e.2))
+                    .collect(),
             ),
         ];
         let compiled = Compiled::new(&mut dae, &extra).map_err(|e| {
@@ -214,6 +242,8 @@ impl Simulation {
             })
             .collect();
         Ok(Simulation {
+            eliminate,
+            reselect_below: RESELECT_BELOW,
             jump_crossings,
             last_state: None,
             init_warnings: Vec::new(),
@@ -402,7 +432,6 @@ impl Simulation {
         if !valid {
             return Err(vec![Diagnostic::new(Code::Cli, format!("need stop time > start time and a positive interval (got start {}, stop {}, interval {})", opts.start, opts.stop, opts.interval))]);
         }
-        let n = self.dae.y.len();
         let t0 = opts.start;
         let start = std::time::Instant::now();
         let (mut y, mut yp) = self.initialize_system(&mut sys, t0)?;
@@ -410,43 +439,15 @@ impl Simulation {
         let mut when_prev = self.when_values(&mut sys, t0, &y, &yp);
         sink.header(&self.output_names()).map_err(|d| vec![d])?;
         stats.states = self.dae.visible_states().len();
-        stats.unknowns = (0..n).filter(|&i| !self.dae.is_hidden(i)).count();
+        stats.unknowns = (0..self.dae.y.len())
+            .filter(|&i| !self.dae.is_hidden(i))
+            .count();
         stats.index = self.dae.index;
         stats.warnings.extend(self.init_warnings.iter().cloned());
         let mut guard = Guard::new(&self.dae, opts.check_bounds, opts.max_abs, opts.tolerance);
 
-        let atol: Vec<f64> = self
-            .dae
-            .y
-            .iter()
-            .map(|e| {
-                let nominal = self.dae.model.variables[e.var]
-                    .nominal
-                    .as_ref()
-                    .and_then(|x| {
-                        crate::eval::eval(x, &mut |_| {
-                            Err(crate::eval::EvalError::TimeVarying("var"))
-                        })
-                        .ok()
-                    })
-                    .and_then(|v| v.as_f64())
-                    .unwrap_or(1.0);
-                0.01 * opts.tolerance * nominal.abs().max(1e-12)
-            })
-            .collect();
-        let max_steps = 200_000;
-        let ida_opts = IdaOptions {
-            rtol: opts.tolerance,
-            atol: AbsTol::PerComponent(atol),
-            max_steps,
-            linear_solver: opts.linear_solver,
-            id: Some(self.dae.y.iter().map(|e| e.differential).collect()),
-            // Algebraic variables follow the states; leaving them out of the error test
-            // halves the steps at tyre-law kinks. Without states they must be in it.
-            suppress_alg: self.dae.y.iter().any(|e| e.differential),
-            stop_time: Some(opts.stop),
-            ..IdaOptions::default()
-        };
+        let ida_opts = self.ida_options(opts);
+        let n = self.dae.y.len();
         // Give algebraic entries their derivatives too (IDA's predictor uses y' of every
         // component): solve the equations a small step ahead and difference.
         let h = 1e-7 * opts.interval.min(opts.stop - t0);
@@ -468,6 +469,7 @@ impl Simulation {
                 }
             }
         }
+        let max_steps = ida_opts.max_steps;
         let mut ida =
             Ida::new(sys, t0, &y, &yp, &ida_opts).map_err(|e| vec![self.ida_failure(&e, t0)])?;
         // `sample(start, ...)` is due at its start: conditions true now fire at once.
@@ -541,6 +543,21 @@ impl Simulation {
                 guard
                     .check_y(&self.dae, t_solver, ida.y(), &mut stats.warnings)
                     .map_err(|d| vec![d])?;
+                // Dynamic state selection: the chosen dummies have become ill-conditioned
+                // here (a pendulum passing where its state coordinate stops determining
+                // the other): rebuild with a selection made at this point and go on.
+                let (yn, ypn) = (ida.y().to_vec(), ida.yp().to_vec());
+                let quality = self.selection_quality(ida.system_mut(), t_solver, &yn, &ypn);
+                if quality < self.reselect_below {
+                    ida = self.reselect(ida, t_solver, quality, opts, &mut guard, stats)?;
+                    let n = self.dae.y.len();
+                    yv.resize(n, 0.0);
+                    ypv.resize(n, 0.0);
+                    let (yn, ypn) = (ida.y().to_vec(), ida.yp().to_vec());
+                    when_prev = self.when_values(ida.system_mut(), t_solver, &yn, &ypn);
+                    stepped = false;
+                    continue;
+                }
             }
             let step = match ida.solve(target, TaskMode::OneStep) {
                 Ok(_) if steps_since_output >= max_steps => {
@@ -614,17 +631,204 @@ impl Simulation {
         stats.residual_evals += st.residual_evals;
         stats.jacobian_evals += st.jacobian_evals;
         stats.out_of_bounds = guard.violated;
-        stats
-            .warnings
-            .extend(ida.take_warnings().into_iter().map(|(w, count)| {
-                let text = if count > 1 {
-                    format!("{w} (issued {count} times)")
-                } else {
-                    w
-                };
-                Diagnostic::new(Code::SolverWarning, text)
-            }));
+        stats.warnings.extend(solver_warnings(ida.take_warnings()));
         Ok(())
+    }
+
+    /// IDA's options for this DAE: per-component absolute tolerances from the nominal
+    /// values, the differential/algebraic split.
+    fn ida_options(&self, opts: &SimOptions) -> IdaOptions {
+        let atol: Vec<f64> = self
+            .dae
+            .y
+            .iter()
+            .map(|e| {
+                let nominal = self.dae.model.variables[e.var]
+                    .nominal
+                    .as_ref()
+                    .and_then(|x| {
+                        crate::eval::eval(x, &mut |_| {
+                            Err(crate::eval::EvalError::TimeVarying("var"))
+                        })
+                        .ok()
+                    })
+                    .and_then(|v| v.as_f64())
+                    .unwrap_or(1.0);
+                0.01 * opts.tolerance * nominal.abs().max(1e-12)
+            })
+            .collect();
+        IdaOptions {
+            rtol: opts.tolerance,
+            atol: AbsTol::PerComponent(atol),
+            max_steps: 200_000,
+            linear_solver: opts.linear_solver,
+            id: Some(self.dae.y.iter().map(|e| e.differential).collect()),
+            // Algebraic variables follow the states; leaving them out of the error test
+            // halves the steps at tyre-law kinks. Without states they must be in it.
+            suppress_alg: self.dae.y.iter().any(|e| e.differential),
+            stop_time: Some(opts.stop),
+            ..IdaOptions::default()
+        }
+    }
+
+    /// How well the watched state selection determines its dummy derivatives here: the
+    /// smallest, over the watched levels, of `|det B| / sqrt(det J Jᵀ)` (J the level's
+    /// Jacobian with respect to its candidates, B the chosen columns; 1 at best, 0 when
+    /// singular; by Cauchy-Binet the share of B among all choices). 1 without levels.
+    fn selection_quality(&self, sys: &mut System, t: f64, y: &[f64], yp: &[f64]) -> f64 {
+        let levels = &self.dae.selection_levels;
+        if levels.is_empty() {
+            return 1.0;
+        }
+        let total = levels.iter().map(|l| l.entries.len()).sum();
+        let mut values = vec![0.0; total];
+        if sys.eval_extra(SELECTION, t, y, yp, &mut values).is_err() {
+            return 1.0;
+        }
+        let mut next = values.into_iter();
+        let mut worst = 1.0f64;
+        for level in levels {
+            let mut jac = vec![vec![0.0; level.names.len()]; level.rows];
+            for &(r, c, _) in &level.entries {
+                jac[r][c] += next.next().unwrap_or(0.0);
+            }
+            let chosen: Vec<Vec<f64>> = jac
+                .iter()
+                .map(|row| level.chosen.iter().map(|&c| row[c]).collect())
+                .collect();
+            let gram: Vec<Vec<f64>> = jac
+                .iter()
+                .map(|a| {
+                    jac.iter()
+                        .map(|b| a.iter().zip(b).map(|(x, y)| x * y).sum())
+                        .collect()
+                })
+                .collect();
+            let q = determinant(chosen).abs() / determinant(gram).abs().sqrt();
+            if q.is_finite() {
+                worst = worst.min(q);
+            }
+        }
+        worst
+    }
+
+    /// Replace the DAE by one whose dummy derivatives are chosen at the current point `t`
+    /// (the values of every variable and derivative carried over, the algebraic ones
+    /// made consistent by IDA), and return the integrator for it.
+    fn reselect(
+        &mut self,
+        mut ida: Ida<System>,
+        t: f64,
+        quality: f64,
+        opts: &SimOptions,
+        guard: &mut Guard,
+        stats: &mut RunStats,
+    ) -> Result<Ida<System>, Vec<Diagnostic>> {
+        use std::collections::HashMap;
+        let (y, yp) = (ida.y().to_vec(), ida.yp().to_vec());
+        let sys = ida.system_mut();
+        let mut out = vec![0.0; self.n_outputs];
+        let _ = sys.eval_extra(OUTPUTS, t, &y, &yp, &mut out);
+        let known: Vec<(usize, f64)> = sys
+            .compiled
+            .known_vars
+            .iter()
+            .copied()
+            .zip(sys.known().iter().copied())
+            .collect();
+        // Every model variable's value now, and each (variable, order)'s value.
+        let mut at = self.dae.known_start.clone();
+        let mut value: HashMap<(usize, u32), f64> = HashMap::new();
+        for (&v, x) in self.dae.output_vars.iter().zip(&out) {
+            if let Some(slot) = at.get_mut(v) {
+                *slot = *x;
+            }
+            value.insert((v, 0), *x);
+        }
+        for &(v, x) in &known {
+            if let Some(slot) = at.get_mut(v) {
+                *slot = x;
+            }
+        }
+        for (k, e) in self.dae.y.iter().enumerate() {
+            value.insert((e.var, e.order), y[k]);
+            if e.differential {
+                value.insert((e.var, e.order + 1), yp[k]);
+            }
+            if e.order == 0 {
+                if let Some(slot) = at.get_mut(e.var) {
+                    *slot = y[k];
+                }
+            }
+        }
+        let dummies = |dae: &Dae| -> Vec<String> {
+            dae.selection_levels
+                .iter()
+                .flat_map(|l| l.chosen.iter().map(|&c| l.names[c].clone()))
+                .collect()
+        };
+        let mut next = Simulation::selecting_at(&self.dae.original, self.eliminate, Some(&at))?;
+        if dummies(&next.dae) == dummies(&self.dae) || next.output_names() != self.output_names() {
+            // No better choice here: go on, and look again only if it degrades further.
+            self.reselect_below = quality / 2.0;
+            return Ok(ida);
+        }
+        let Some(mut sys) = next.sys.take() else {
+            return Err(vec![Diagnostic::new(
+                Code::Solver,
+                "internal: the re-selected model has no system",
+            )]);
+        };
+        for &(v, x) in &known {
+            set_known(&mut sys, v, x);
+        }
+        let ny: Vec<f64> = next
+            .dae
+            .y
+            .iter()
+            .map(|e| value.get(&(e.var, e.order)).copied().unwrap_or(0.0))
+            .collect();
+        let nyp: Vec<f64> = next
+            .dae
+            .y
+            .iter()
+            .map(|e| value.get(&(e.var, e.order + 1)).copied().unwrap_or(0.0))
+            .collect();
+        sys.frozen.initial = false;
+        if let Ok(held) = sys.relations_live(t, &ny, &nyp) {
+            sys.frozen.held = held;
+        }
+        next.set_pre(&mut sys, &ny);
+        // IDA's counters and warnings restart with the new integrator: keep them.
+        let st = ida.stats();
+        stats.steps += st.steps;
+        stats.residual_evals += st.residual_evals;
+        stats.jacobian_evals += st.jacobian_evals;
+        stats.warnings.extend(solver_warnings(ida.take_warnings()));
+        let states = |dae: &Dae| -> String {
+            let names: Vec<&str> = dae
+                .visible_states()
+                .iter()
+                .map(|&i| dae.y[i].name.as_str())
+                .collect();
+            names.join(", ")
+        };
+        let (was, now) = (states(&self.dae), states(&next.dae));
+        next.last_state = self.last_state.take();
+        next.init_warnings = std::mem::take(&mut self.init_warnings);
+        *self = next;
+        let mut ida = Ida::new(sys, t, &ny, &nyp, &self.ida_options(opts))
+            .map_err(|e| vec![self.ida_failure(&e, t)])?;
+        let dt = t.abs().max(1.0) * 1e-6;
+        ida.calc_ic(IcMode::YaYdpInit, t + dt)
+            .map_err(|e| vec![self.ida_failure(&e, t)])?;
+        let mut fresh = Guard::new(&self.dae, opts.check_bounds, opts.max_abs, opts.tolerance);
+        fresh.carry_over(guard);
+        *guard = fresh;
+        stats.notes.push(format!(
+            "t = {t:.6}: states {now} (were {was}): the constraints no longer determined the others well (share {quality:.3} of the best choice); re-selected there (dynamic state selection)"
+        ));
+        Ok(ida)
     }
 
     /// Write one result row (projected onto the equations), after checking it.
@@ -1123,6 +1327,46 @@ impl OperatingState {
     }
 }
 
+/// IDA's recovered problems as W302, each distinct message once with its count.
+fn solver_warnings(list: Vec<(String, usize)>) -> impl Iterator<Item = Diagnostic> {
+    list.into_iter().map(|(w, count)| {
+        let text = if count > 1 {
+            format!("{w} (issued {count} times)")
+        } else {
+            w
+        };
+        Diagnostic::new(Code::SolverWarning, text)
+    })
+}
+
+/// Determinant of a small dense matrix (Gaussian elimination, partial pivoting).
+fn determinant(mut a: Vec<Vec<f64>>) -> f64 {
+    let n = a.len();
+    let mut det = 1.0;
+    for c in 0..n {
+        let Some(p) = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())) else {
+            return 0.0;
+        };
+        if a[p][c] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            a.swap(p, c);
+            det = -det;
+        }
+        det *= a[c][c];
+        let (top, below) = a.split_at_mut(c + 1);
+        let pivot = &top[c];
+        for row in below {
+            let f = row[c] / pivot[c];
+            for (x, p) in row[c..].iter_mut().zip(&pivot[c..]) {
+                *x -= f * p;
+            }
+        }
+    }
+    det
+}
+
 fn set_known(sys: &mut System, v: usize, value: f64) -> bool {
     match sys.compiled.known_vars.iter().position(|x| *x == v) {
         Some(k) => sys.set_known(k, value),
@@ -1134,5 +1378,24 @@ fn message_text(e: &flat::Expr) -> String {
     match e {
         flat::Expr::String(s) => s.clone(),
         other => format!("{other:?}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::determinant;
+
+    #[test]
+    fn determinant_matches_the_cofactor_expansion() {
+        // 2(3*2 - 1*0) - 1(1*2 - 1*4) + 4(1*0 - 3*4) = 12 + 2 - 48 = -34; the row swap
+        // (pivot 4 in the first column) must not change it.
+        let a = vec![
+            vec![2.0, 1.0, 4.0],
+            vec![1.0, 3.0, 1.0],
+            vec![4.0, 0.0, 2.0],
+        ];
+        assert!((determinant(a) + 34.0).abs() < 1e-12);
+        assert_eq!(determinant(vec![vec![1.0, 2.0], vec![2.0, 4.0]]), 0.0);
+        assert_eq!(determinant(Vec::new()), 1.0);
     }
 }

@@ -14,6 +14,17 @@ use super::pantelides::Structure;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Selection {
     pub dummy: Vec<bool>,
+    /// Each differentiation level's choice, highest first (for watching it at run time).
+    pub levels: Vec<Level>,
+}
+
+/// One level of the selection: its differentiated equations, the derivatives that could
+/// be dummies, and those chosen (`|chosen| = |equations|`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Level {
+    pub equations: Vec<usize>,
+    pub candidates: Vec<usize>,
+    pub chosen: Vec<usize>,
 }
 
 /// Why no selection exists.
@@ -30,6 +41,31 @@ pub fn select_dummies(
     s: &Structure,
     jac: &mut dyn FnMut(usize, usize) -> f64,
     preference: &dyn Fn(usize) -> i32,
+) -> Result<Selection, SelectionError> {
+    select_dummies_with(s, jac, preference, Pivoting::Ordered)
+}
+
+/// How the columns of a level are picked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Pivoting {
+    /// Columns in order of preference, then magnitude; the first with a nonzero pivot is
+    /// taken (cheap on large levels; what the start of a run uses).
+    Ordered,
+    /// Within the least-wanted preference class, the largest pivot over every remaining
+    /// row and column (complete pivoting), on levels of up to `COMPLETE_UP_TO`
+    /// equations: the best-conditioned choice, for re-selecting during a run.
+    Complete,
+}
+
+/// Largest level that [`Pivoting::Complete`] applies to (larger ones stay ordered).
+const COMPLETE_UP_TO: usize = 40;
+
+/// [`select_dummies`] with a choice of pivoting.
+pub fn select_dummies_with(
+    s: &Structure,
+    jac: &mut dyn FnMut(usize, usize) -> f64,
+    preference: &dyn Fn(usize) -> i32,
+    pivoting: Pivoting,
 ) -> Result<Selection, SelectionError> {
     let mut dummy = vec![false; s.vars.len()];
     // Level 1: highest-order equations obtained by differentiation.
@@ -49,11 +85,18 @@ pub fn select_dummies(
     }
     let antiderivative = antiderivatives(s);
     let predecessor = predecessors(s);
+    let mut levels = Vec::new();
     while !g.is_empty() {
-        let chosen = choose_columns(&g, &z, s, jac, preference)?;
+        let complete = pivoting == Pivoting::Complete && g.len() <= COMPLETE_UP_TO;
+        let chosen = choose_columns(&g, &z, s, jac, preference, complete)?;
         for &v in &chosen {
             dummy[v] = true;
         }
+        levels.push(Level {
+            equations: g.clone(),
+            candidates: z.clone(),
+            chosen: chosen.clone(),
+        });
         // Next level: the equations one differentiation lower (if still differentiated),
         // and the chosen variables one derivative lower (if still derivatives).
         g = g
@@ -67,7 +110,7 @@ pub fn select_dummies(
             .filter(|&v| s.vars[v].1 >= 1)
             .collect();
     }
-    Ok(Selection { dummy })
+    Ok(Selection { dummy, levels })
 }
 
 fn antiderivatives(s: &Structure) -> Vec<Option<usize>> {
@@ -100,6 +143,7 @@ fn choose_columns(
     s: &Structure,
     jac: &mut dyn FnMut(usize, usize) -> f64,
     preference: &dyn Fn(usize) -> i32,
+    complete: bool,
 ) -> Result<Vec<usize>, SelectionError> {
     use std::collections::{BTreeMap, BTreeSet, HashMap};
     if z.len() < g.len() {
@@ -149,23 +193,55 @@ fn choose_columns(
     });
     let mut row_used = vec![false; g.len()];
     let mut chosen = Vec::new();
-    for c in order {
+    let mut col_used = vec![false; z.len()];
+    let mut next_in_order = order.clone().into_iter();
+    loop {
         if chosen.len() == g.len() {
             break;
         }
-        // The unused row with the largest |a[r][c]| (the last of equals, in row order).
-        let pivot = col_rows[c]
-            .iter()
-            .copied()
-            .filter(|r| !row_used[*r])
-            .max_by(|&p, &q| {
-                let (a, b) = (rows[p][&c].abs(), rows[q][&c].abs());
-                a.partial_cmp(&b).unwrap_or(std::cmp::Ordering::Equal)
-            });
-        let Some(p) = pivot else { continue };
-        if rows[p][&c].abs() <= tol {
-            continue;
-        }
+        let (c, p) = if complete {
+            // The largest |a[r][c]| over unused rows and columns of the least-wanted
+            // preference class that has one above the tolerance.
+            let mut best: Option<(i32, f64, usize, usize)> = None;
+            for &c in &order {
+                if col_used[c] {
+                    continue;
+                }
+                let class = preference(s.vars[z[c]].0);
+                for &r in col_rows[c].iter().filter(|r| !row_used[**r]) {
+                    let a = rows[r][&c].abs();
+                    if a <= tol {
+                        continue;
+                    }
+                    let better = match best {
+                        None => true,
+                        Some((bc, ba, _, _)) => class < bc || (class == bc && a > ba),
+                    };
+                    if better {
+                        best = Some((class, a, c, r));
+                    }
+                }
+            }
+            let Some((_, _, c, r)) = best else { break };
+            (c, r)
+        } else {
+            let Some(c) = next_in_order.next() else { break };
+            // The unused row with the largest |a[r][c]| (the last of equals, in row order).
+            let pivot = col_rows[c]
+                .iter()
+                .copied()
+                .filter(|r| !row_used[*r])
+                .max_by(|&p, &q| {
+                    let (a, b) = (rows[p][&c].abs(), rows[q][&c].abs());
+                    a.partial_cmp(&b).unwrap_or(std::cmp::Ordering::Equal)
+                });
+            let Some(p) = pivot else { continue };
+            if rows[p][&c].abs() <= tol {
+                continue;
+            }
+            (c, p)
+        };
+        col_used[c] = true;
         row_used[p] = true;
         chosen.push(z[c]);
         let pivot_row = rows[p].clone();
