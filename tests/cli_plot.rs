@@ -193,6 +193,57 @@ fn factor_label_and_panel_reach_the_curves() {
 }
 
 #[test]
+fn a_sweep_map_with_failed_points_plots_and_its_error_column_is_text() {
+    use oleo::output::{overlay_panels, CurveSpec, OverlayRequest};
+    let d = scratch("failed_points");
+    let f = d.join("s.csv");
+    // What `oleo sweep` writes when V = 0 fails: empty numbers, the code in `error`.
+    write(
+        &f,
+        "V,max_real,stable,frequency_hz,damping_ratio,error\n\
+         0,,,,,E302\n\
+         50,23.3,0,27.1,-0.135,\n\
+         100,16.2,0,30.7,-0.084,\n",
+    );
+    let table = oleo::output::read_csv(&f).expect("the map reads");
+    assert!(table.is_text("error") && !table.is_text("max_real"));
+    let spec = CurveSpec::parse(&format!("{}:damping_ratio", s(&f))).unwrap();
+    let (panels, x) = overlay_panels(&OverlayRequest {
+        specs: vec![spec],
+        x: None,
+        y_labels: vec![],
+    })
+    .unwrap();
+    assert_eq!(x, "V");
+    let y = &panels[0].curves[0].y;
+    assert!(y[0].is_nan() && y[1..] == [-0.135, -0.084], "{y:?}");
+    let fig = d.join("m.svg");
+    ok(&oleo(&[
+        "plot",
+        &format!("{}:damping_ratio", s(&f)),
+        "--out",
+        &s(&fig),
+    ]));
+    let err = user_error(&oleo(&[
+        "plot",
+        &format!("{}:error", s(&f)),
+        "--out",
+        &s(&fig),
+    ]));
+    assert!(
+        err.contains("column `error`") && err.contains("holds text"),
+        "{err}"
+    );
+    // A number garbled in a numeric column is still an error naming the line.
+    write(&f, "V,max_real\n0,1\n50,1.2.3\n100,2\n");
+    let e = match oleo::output::read_csv(&f) {
+        Ok(_) => panic!("a garbled number read as a number"),
+        Err(e) => e.to_string(),
+    };
+    assert!(e.contains("line 3") && e.contains("1.2.3"), "{e}");
+}
+
+#[test]
 fn log_x_puts_decades_equally_apart() {
     let d = scratch("logx");
     let f = d.join("bode.csv");

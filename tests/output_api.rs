@@ -158,9 +158,16 @@ fn a_row_cut_by_a_crash_is_dropped_on_reading() {
     std::fs::write(&path, "time,a,b\n0,1\n0.1,1.5,2.5\n").unwrap();
     let e = read_csv(&path).unwrap_err();
     assert!(e.reason.contains("line 2"), "{e}");
-    std::fs::write(&path, "time,a\n0,x\n").unwrap();
+    // Text among numbers is an error naming it; a column of text only (a sweep's
+    // `error` codes) is a text column.
+    std::fs::write(&path, "time,a\n0,1\n1,x\n").unwrap();
     let e = read_csv(&path).unwrap_err();
-    assert!(e.reason.contains("`x`"), "{e}");
+    assert!(
+        e.reason.contains("line 3") && e.reason.contains("`x`"),
+        "{e}"
+    );
+    std::fs::write(&path, "time,a\n0,x\n").unwrap();
+    assert!(read_csv(&path).unwrap().is_text("a"));
 }
 
 #[test]

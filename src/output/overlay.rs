@@ -223,6 +223,18 @@ fn column<'a>(
     name: &str,
     from: &str,
 ) -> Result<&'a [f64], Diagnostic> {
+    if table.is_text(name) {
+        return Err(Diagnostic::new(
+            Code::Cli,
+            format!(
+                "column `{name}` of `{}` holds text, not numbers (from {from})",
+                file.display()
+            ),
+        )
+        .with_help(
+            "plot a numeric column (a sweep's `error` column holds the failed points' codes)",
+        ));
+    }
     if let Some(c) = table.column(name) {
         return Ok(c);
     }

@@ -337,9 +337,18 @@ pub struct ResultTable {
     /// The units row under the names (`simulate --units-row`), one per column; empty if
     /// the file has none.
     pub units: Vec<String>,
+    /// Columns of text (a sweep's `error` codes): every non-empty field is not a number.
+    /// Their values read as NaN.
+    pub text: Vec<bool>,
 }
 
 impl ResultTable {
+    /// Whether the column called `name` holds text, not numbers.
+    pub fn is_text(&self, name: &str) -> bool {
+        self.index(name)
+            .is_some_and(|i| self.text.get(i).copied().unwrap_or(false))
+    }
+
     /// The column called `name`.
     pub fn column(&self, name: &str) -> Option<&[f64]> {
         self.index(name).map(|i| self.columns[i].as_slice())
@@ -368,7 +377,9 @@ impl ResultTable {
 }
 
 /// Read a CSV whose first row names the columns and whose other rows are numbers. A second
-/// row whose first field is not a number is the units row (`simulate --units-row`).
+/// row whose first field is not a number is the units row (`simulate --units-row`). An
+/// empty field is NaN (a sweep's failed point); a column whose every non-empty field is
+/// text (a sweep's `error` codes) is a text column, read as NaN.
 ///
 /// A run killed while writing can leave a last line cut short (no final newline, too few
 /// fields or a cut number): that line alone is dropped. Anything else that does not parse is
@@ -404,6 +415,21 @@ pub fn read_csv(path: impl AsRef<Path>) -> Result<ResultTable, OutputError> {
             units = first.iter().map(str::to_string).collect();
         }
     }
+    // Text columns: no non-empty field parses as a number, and at least one is there.
+    let number = |f: &str| f.trim().parse::<f64>().is_ok();
+    let mut text = vec![true; names.len()];
+    let mut filled = vec![false; names.len()];
+    for rec in records.iter().flatten() {
+        for (c, f) in rec.iter().enumerate().take(names.len()) {
+            if !f.trim().is_empty() {
+                filled[c] = true;
+                text[c] &= !number(f);
+            }
+        }
+    }
+    for (t, f) in text.iter_mut().zip(&filled) {
+        *t &= *f;
+    }
     let last = records.len().saturating_sub(1);
     for (i, rec) in records.into_iter().enumerate() {
         let truncated_tail = i == last && !ends_cleanly;
@@ -422,9 +448,13 @@ pub fn read_csv(path: impl AsRef<Path>) -> Result<ResultTable, OutputError> {
         } else {
             rec.iter()
                 .zip(&names)
-                .map(|(f, n)| {
-                    f.trim()
-                        .parse::<f64>()
+                .zip(&text)
+                .map(|((f, n), &is_text)| {
+                    let f = f.trim();
+                    if is_text || f.is_empty() {
+                        return Ok(f64::NAN);
+                    }
+                    f.parse::<f64>()
                         .map_err(|_| format!("line {line}: `{f}` in column `{n}` is not a number"))
                 })
                 .collect()
@@ -443,6 +473,7 @@ pub fn read_csv(path: impl AsRef<Path>) -> Result<ResultTable, OutputError> {
         names,
         columns,
         units,
+        text,
     })
 }
 
