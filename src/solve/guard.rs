@@ -199,22 +199,7 @@ impl Guard {
         y: &[f64],
         warnings: &mut Vec<Diagnostic>,
     ) -> Result<(), Diagnostic> {
-        check(
-            &self.y,
-            self.mode,
-            self.max_abs,
-            self.factor,
-            &mut Groups {
-                group: &self.group,
-                names: &self.group_names,
-                reported: &mut self.reported,
-            },
-            &mut self.violated,
-            dae,
-            t,
-            y,
-            warnings,
-        )
+        self.check_in(false, dae, t, y, warnings)
     }
 
     /// Check a result row (every variable) before it is written.
@@ -225,8 +210,20 @@ impl Guard {
         row: &[f64],
         warnings: &mut Vec<Diagnostic>,
     ) -> Result<(), Diagnostic> {
+        self.check_in(true, dae, t, row, warnings)
+    }
+
+    /// [`check`] against the table of result rows (`rows`) or of IDA's unknowns.
+    fn check_in(
+        &mut self,
+        rows: bool,
+        dae: &Dae,
+        t: f64,
+        values: &[f64],
+        warnings: &mut Vec<Diagnostic>,
+    ) -> Result<(), Diagnostic> {
         check(
-            &self.rows,
+            if rows { &self.rows } else { &self.y },
             self.mode,
             self.max_abs,
             self.factor,
@@ -238,7 +235,7 @@ impl Guard {
             &mut self.violated,
             dae,
             t,
-            row,
+            values,
             warnings,
         )
     }

@@ -729,13 +729,7 @@ impl Simulation {
         let sys = ida.system_mut();
         let mut out = vec![0.0; self.n_outputs];
         let _ = sys.eval_extra(OUTPUTS, t, &y, &yp, &mut out);
-        let known: Vec<(usize, f64)> = sys
-            .compiled
-            .known_vars
-            .iter()
-            .copied()
-            .zip(sys.known().iter().copied())
-            .collect();
+        let known = known_by_var(sys);
         // Every model variable's value now, and each (variable, order)'s value.
         let mut at = self.dae.known_start.clone();
         let mut value: HashMap<(usize, u32), f64> = HashMap::new();
@@ -745,7 +739,7 @@ impl Simulation {
             }
             value.insert((v, 0), *x);
         }
-        for &(v, x) in &known {
+        for (&v, &x) in &known {
             if let Some(slot) = at.get_mut(v) {
                 *slot = x;
             }
@@ -779,7 +773,7 @@ impl Simulation {
                 "internal: the re-selected model has no system",
             )]);
         };
-        for &(v, x) in &known {
+        for (&v, &x) in &known {
             set_known(&mut sys, v, x);
         }
         let ny: Vec<f64> = next
@@ -952,13 +946,7 @@ impl Simulation {
         }
         let mut args = vec![f64::NAN; self.dae.jumps.len()];
         let _ = sys.eval_extra(JUMP_ARGS, t, y, yp, &mut args);
-        let known: std::collections::HashMap<usize, f64> = sys
-            .compiled
-            .known_vars
-            .iter()
-            .copied()
-            .zip(sys.known().iter().copied())
-            .collect();
+        let known = known_by_var(sys);
         let mut changed = false;
         for ((j, &(lower, upper)), x) in self.dae.jumps.iter().zip(&self.jump_crossings).zip(args) {
             let k = known.get(&j.var).copied().unwrap_or(0.0);
@@ -1003,13 +991,7 @@ impl Simulation {
 
     /// pre(x) takes the current values.
     fn set_pre(&self, sys: &mut System, y: &[f64]) {
-        let known: std::collections::HashMap<usize, f64> = sys
-            .compiled
-            .known_vars
-            .iter()
-            .copied()
-            .zip(sys.known().iter().copied())
-            .collect();
+        let known = known_by_var(sys);
         let pre: Vec<f64> = sys
             .compiled
             .pre_sources
@@ -1365,6 +1347,16 @@ fn determinant(mut a: Vec<Vec<f64>>) -> f64 {
         }
     }
     det
+}
+
+/// The known values (parameters, discrete variables, counters) by model variable.
+fn known_by_var(sys: &System) -> std::collections::HashMap<usize, f64> {
+    sys.compiled
+        .known_vars
+        .iter()
+        .copied()
+        .zip(sys.known().iter().copied())
+        .collect()
 }
 
 fn set_known(sys: &mut System, v: usize, value: f64) -> bool {
