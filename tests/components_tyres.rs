@@ -443,6 +443,55 @@ fn magic_formula_gear_matches_scipy_reference() {
     }
 }
 
+/// The pulse of lateral shift (10 mm for 10 ms from 0.05 s, from rest) on a gear against
+/// its reference in `tests/reference/` (make_tyre_pulses.py): every row, the three states
+/// and the shifted slip alpha = alpha_s + y_shift/sigma (which jumps at the pulse's edges,
+/// output instants whose rows show the values after the jump).
+fn check_pulse(r: &Memory, reference: &str, what: &str, tolerance: f64) {
+    let refr = read_csv(root().join("tests/reference").join(reference)).unwrap();
+    assert_same_times(&r.time, refr.time().unwrap());
+    for (ours, theirs) in [
+        ("inertia.phi", "psi"),
+        ("inertia.w", "omega"),
+        ("tyre.alpha_s", "alpha_s"),
+        ("tyre.alpha", "alpha"),
+    ] {
+        let d = rel_diff(&r.col(ours), refr.column(theirs).unwrap());
+        eprintln!("{what} {ours}: relative difference {d:.2e} (tolerance {tolerance:.0e})");
+        assert!(d < tolerance, "{what} {ours}: relative difference {d}");
+    }
+}
+
+#[test]
+fn lateral_shift_pulse_on_the_linear_relaxation_gear_matches_the_exact_response() {
+    // tests/tyres/GearPulses.mo LinearGearPulse is linear and time-invariant with a
+    // piecewise-constant input, so its reference is exact (matrix exponentials). At rtol
+    // 1e-9 IDA stays within 1e-7 of each state's range over the 0.3 s (the response grows
+    // by e^4); tolerance 1e-6. A flipped shift (alpha = alpha_s - y_shift/sigma) swings
+    // the gear the other way.
+    let r = run(
+        "tests/tyres/GearPulses.mo",
+        Some("GearPulses.LinearGearPulse"),
+        &[],
+        None,
+    );
+    check_pulse(&r, "linear_gear_pulse.csv", "LinearGearPulse", 1e-6);
+}
+
+#[test]
+fn lateral_shift_pulse_on_the_magic_formula_gear_matches_scipy_reference() {
+    // models/ShimmyMagicFormulaPulse.mo against SciPy (Radau 1e-10, cross-checked with
+    // DOP853 1e-12 to 7e-13): at rtol 1e-9 within 4e-7 of each state's range over 1 s
+    // (the pulse grows into the limit cycle); tolerance 3e-6.
+    let r = run("models/ShimmyMagicFormulaPulse.mo", None, &[], Some(1e-9));
+    check_pulse(
+        &r,
+        "magic_formula_pulse.csv",
+        "ShimmyMagicFormulaPulse",
+        3e-6,
+    );
+}
+
 /// Coefficients of the characteristic polynomial of a 3 x 3 matrix: trace, sum of the
 /// principal 2 x 2 minors, determinant (invariant under a change of state coordinates).
 fn char_poly(a: &[Vec<f64>]) -> [f64; 3] {

@@ -300,8 +300,10 @@ fn fixed_false_parameters_are_found_at_initialisation_and_held() {
 
 #[test]
 fn a_sampled_counter_without_continuous_unknowns_counts_exactly() {
-    // sample(0, 0.1) fires at k * 0.1 (as computed in floating point), the first at t = 0,
-    // so at an output row t the counter is the number of such instants <= t.
+    // sample(0, 0.1) fires at k * 0.1, the first at t = 0, so at an output row t the
+    // counter is the number of such instants <= t; an instant within rounding of the row
+    // (3 * 0.1 = 0.30000000000000004 against the row 150 * 0.002 = 0.3) is the row's, whose
+    // values are those after the event.
     let r = run("tests/sim/SampledCounter.mo");
     assert_eq!(
         r.names,
@@ -310,7 +312,9 @@ fn a_sampled_counter_without_continuous_unknowns_counts_exactly() {
     );
     assert_eq!(r.time.len(), 501);
     for (t, n) in r.time.iter().zip(r.col("n")) {
-        let expected = (0..=20).filter(|k| *k as f64 * 0.1 <= *t).count() as f64;
+        let expected = (0..=20)
+            .filter(|k| *k as f64 * 0.1 <= *t + 1e-10 * t.max(1.0))
+            .count() as f64;
         assert_eq!(n, expected, "n at t = {t}");
     }
     assert_eq!(r.last("n"), 11.0);

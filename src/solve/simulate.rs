@@ -506,6 +506,11 @@ impl Simulation {
         let mut stepped = false;
         let mut steps_since_output = 0i64;
         let (mut yv, mut ypv) = (vec![0.0; n], vec![0.0; n]);
+        // An output instant that the last step ended on (within rounding) waits for the
+        // next step: if that finds an event at the same instant, the row shows the values
+        // after it (as for any event at an output instant); otherwise the row is these
+        // values at the step's end. (output index, the step's end, y, y').
+        let mut held_row: Option<(usize, f64, Vec<f64>, Vec<f64>)> = None;
         while k <= n_out + 1 {
             let target = if k <= n_out {
                 t0 + k as f64 * opts.interval
@@ -519,9 +524,22 @@ impl Simulation {
                 break;
             }
             let at_stop = t_solver >= opts.stop;
-            if stepped && (target <= t_solver || at_stop) {
+            let held_here = held_row.as_ref().filter(|h| h.0 == k).map(|h| h.1);
+            let hold = stepped
+                && !at_stop
+                && held_here.is_none()
+                && target <= t_solver
+                && t_solver - target <= 1e-10 * target.abs().max(1.0);
+            if hold {
+                held_row = Some((k, t_solver, ida.y().to_vec(), ida.yp().to_vec()));
+            }
+            let wait = hold || held_here == Some(t_solver);
+            if stepped && !wait && (target <= t_solver || at_stop) {
                 let t = target.min(t_solver);
-                if t == t_solver {
+                if let Some((_, _, hy, hyp)) = held_row.take().filter(|h| h.0 == k) {
+                    yv.copy_from_slice(&hy);
+                    ypv.copy_from_slice(&hyp);
+                } else if t == t_solver {
                     yv.copy_from_slice(ida.y());
                     ypv.copy_from_slice(ida.yp());
                 } else {
@@ -549,6 +567,13 @@ impl Simulation {
                 let (yn, ypn) = (ida.y().to_vec(), ida.yp().to_vec());
                 let quality = self.selection_quality(ida.system_mut(), t_solver, &yn, &ypn);
                 if quality < self.reselect_below {
+                    // A row waiting on this step's end is written first (its layout).
+                    if let Some((_, th, hy, hyp)) = held_row.take() {
+                        let s = ida.system_mut();
+                        self.check_asserts(s, th, &hy, &hyp, stats)?;
+                        self.emit(s, target, &hy, &hyp, sink, stats, &mut guard)?;
+                        k += 1;
+                    }
                     ida = self.reselect(ida, t_solver, quality, opts, &mut guard, stats)?;
                     let n = self.dae.y.len();
                     yv.resize(n, 0.0);
@@ -574,15 +599,25 @@ impl Simulation {
                     stepped = true;
                 }
                 Step::Root(t, dirs) => {
+                    // An output instant within rounding of the event is the event's: its
+                    // row shows the values after it (IDA locates a root to about 1e-14
+                    // relative, on either side of an instant that equals it exactly).
+                    let same_instant = 1e-10 * t.abs().max(1.0);
                     // Output instants before the event, from this step's polynomial.
                     while k <= n_out {
                         let tk = t0 + k as f64 * opts.interval;
-                        if tk >= t {
+                        if tk >= t - same_instant {
                             break;
                         }
-                        ida.dky(tk, 0, &mut yv)
-                            .and_then(|()| ida.dky(tk, 1, &mut ypv))
-                            .map_err(|e| vec![self.ida_failure(&e, tk)])?;
+                        if let Some((_, _, hy, hyp)) = held_row.take().filter(|h| h.0 == k) {
+                            // The instant the previous step ended on: no event there.
+                            yv.copy_from_slice(&hy);
+                            ypv.copy_from_slice(&hyp);
+                        } else {
+                            ida.dky(tk, 0, &mut yv)
+                                .and_then(|()| ida.dky(tk, 1, &mut ypv))
+                                .map_err(|e| vec![self.ida_failure(&e, tk)])?;
+                        }
                         let s = ida.system_mut();
                         self.check_asserts(s, tk, &yv, &ypv, stats)?;
                         self.emit(s, tk, &yv, &ypv, sink, stats, &mut guard)?;
@@ -605,7 +640,7 @@ impl Simulation {
                     guard
                         .check_y(&self.dae, t, &ye, &mut stats.warnings)
                         .map_err(|d| vec![d])?;
-                    // An event at an output instant, or just before it (by rounding): that
+                    // An event at an output instant (within rounding, either side): that
                     // row shows the values after it (as IDA's normal mode has it: a root
                     // exactly at the output time is returned first).
                     let target = if k <= n_out {
@@ -613,13 +648,15 @@ impl Simulation {
                     } else {
                         opts.stop
                     };
-                    if target >= t && target - t <= 1e-10 * t.abs().max(1.0) {
+                    if (target - t).abs() <= same_instant {
                         let s = ida.system_mut();
                         self.check_asserts(s, t, &ye, &ype, stats)?;
-                        self.emit(s, target, &ye, &ype, sink, stats, &mut guard)?;
+                        self.emit_at(s, t, target, &ye, &ype, sink, stats, &mut guard)?;
                         steps_since_output = 0;
                         k += 1;
                     }
+                    // A row held for an instant the event has now written is done.
+                    held_row = held_row.filter(|h| h.0 >= k);
                 }
             }
         }
@@ -837,6 +874,24 @@ impl Simulation {
         stats: &mut RunStats,
         guard: &mut Guard,
     ) -> Result<(), Vec<Diagnostic>> {
+        self.emit_at(sys, t, t, y, yp, sink, stats, guard)
+    }
+
+    /// [`Simulation::emit`] of the state at `t` as the row of the output instant `row`
+    /// (an event within rounding of it: the values after the event, evaluated at the
+    /// event's time so that its relations are on their new side).
+    #[allow(clippy::too_many_arguments)]
+    fn emit_at(
+        &self,
+        sys: &mut System,
+        t: f64,
+        row: f64,
+        y: &[f64],
+        yp: &[f64],
+        sink: &mut dyn Sink,
+        stats: &mut RunStats,
+        guard: &mut Guard,
+    ) -> Result<(), Vec<Diagnostic>> {
         let (y, yp) = &project(&self.dae, sys, &self.projection, t, y, yp);
         if let Some((k, value)) = sys.failed_definition(t, y, yp) {
             // An eliminated unknown that only the results use: the run stops as it
@@ -867,7 +922,7 @@ impl Simulation {
         guard
             .check_row(&self.dae, t, &out, &mut stats.warnings)
             .map_err(|d| vec![d])?;
-        sink.row(t, &out).map_err(|d| vec![d])?;
+        sink.row(row, &out).map_err(|d| vec![d])?;
         stats.rows += 1;
         Ok(())
     }
