@@ -279,6 +279,87 @@ fn check_valve_blocks_reverse_flow_and_opens_above_cracking() {
 }
 
 #[test]
+fn check_valve_seat_flow_is_laminar_below_its_transition_pressure() {
+    // CheckValveLaminar.mo: crack at 0, fully open at 1 Pa, dp swept -80 .. +80 Pa, so the
+    // open seat (A_max = 10 mm2) sees its laminar region |dp| < dp_tr. dp_tr from the
+    // Reynolds number of the turbulent law, (q/A) D_h / nu = Re_cr with D_h = sqrt(4 A/pi):
+    // dp_tr = rho/2 (Re_cr nu/(Cd D_h))^2 = 28.0 Pa (the component writes it as
+    // pi/8 rho (Re_cr nu/Cd)^2 / A_max; a pi/4 there doubles it and fails here).
+    let r = run("tests/hydraulics/CheckValveLaminar.mo", None, &[]);
+    let (a_max, g_leak) = (1e-5, 1e-14);
+    let dp_tr = dp_transition(a_max);
+    assert!((dp_tr - 28.0).abs() < 0.1, "dp_tr = {dp_tr}");
+    let (dp, q) = (r.col("check.dp"), r.col("check.q"));
+    assert_eq!(dp.len(), 1001);
+    let (mut n_lam, mut n_turb, mut n_closed, mut worst) = (0, 0, 0, 0.0f64);
+    for (&dp, &q) in dp.iter().zip(&q) {
+        let q_ref = if dp <= 0.0 {
+            n_closed += 1;
+            g_leak * dp
+        } else if dp >= 1.0 {
+            // Fully open (the opening's upper corner ends at (1 - eps) dp_open < 1 Pa).
+            if dp < dp_tr {
+                n_lam += 1;
+            } else {
+                n_turb += 1;
+            }
+            g_leak * dp + orifice(a_max, dp, dp_tr)
+        } else {
+            continue;
+        };
+        // Flows down to 1e-13 m3/s (the leakage at 10 Pa): scale by the sweep's largest
+        // flow, 2.6e-6 m3/s at 80 Pa, not by each value.
+        worst = worst.max((q - q_ref).abs());
+    }
+    let q_max = orifice(a_max, 80.0, dp_tr);
+    eprintln!(
+        "check valve, laminar seat: {n_lam} laminar, {n_turb} turbulent, {n_closed} closed rows; \
+         largest |q - law| {worst:.2e} m3/s of {q_max:.2e}"
+    );
+    assert!(n_lam >= 150 && n_turb >= 300 && n_closed >= 450);
+    // Algebraic at rtol 1e-8: 1e-7 of the largest flow.
+    assert!(worst < 1e-7 * q_max, "seat flow off by {worst:e} m3/s");
+}
+
+#[test]
+fn sealed_cylinder_chambers_compress_by_their_own_volumes() {
+    // CylinderSealed.mo: ports closed, rod driven from x = 30 mm at 0.4 mm/s for 0.5 s (far
+    // from mid-stroke, where V_B = V_B0 + A_B (stroke - x) and a wrong V_B0 + A_B x differ
+    // by a factor 3.7). V/E der(p) = -+A v integrates to p = p0 + E ln(V(0)/V(t)) per
+    // chamber, E = 1.5 GPa: p_A falls by 65 bar, p_B rises by 16 bar. The rod force is
+    // f = p_A A_A - p_B A_B - p_amb (A_A - A_B) - d v.
+    let r = run("tests/hydraulics/CylinderSealed.mo", None, &[]);
+    let (e, p0, d, v, x0) = (1.5e9, 100e5, 2000.0, 4e-4, 0.03);
+    let a_a = PI / 4.0 * 0.04f64.powi(2);
+    let a_b = PI / 4.0 * (0.04f64.powi(2) - 0.02f64.powi(2));
+    let v_a = |x: f64| 2e-5 + a_a * x;
+    let v_b = |x: f64| 2e-5 + a_b * (0.2 - x);
+    let (p_a, p_b, f) = (r.col("cyl.p_A"), r.col("cyl.p_B"), r.col("cyl.f"));
+    assert_eq!(r.time.len(), 501);
+    let (mut e_a, mut e_b, mut e_f) = (0.0f64, 0.0f64, 0.0f64);
+    for (k, &t) in r.time.iter().enumerate() {
+        let x = x0 + v * t;
+        let pa = p0 + e * (v_a(x0) / v_a(x)).ln();
+        let pb = p0 + e * (v_b(x0) / v_b(x)).ln();
+        let force = pa * a_a - pb * a_b - P_AMB * (a_a - a_b) - d * v;
+        e_a = e_a.max((p_a[k] - pa).abs());
+        e_b = e_b.max((p_b[k] - pb).abs());
+        e_f = e_f.max((f[k] - force).abs());
+    }
+    let (drop_a, rise_b) = (p0 - p_a[500], p_b[500] - p0);
+    eprintln!(
+        "sealed cylinder: p_A -{:.2} bar, p_B +{:.2} bar; largest errors {e_a:.2e} Pa, \
+         {e_b:.2e} Pa, force {e_f:.2e} N",
+        drop_a / 1e5,
+        rise_b / 1e5
+    );
+    assert!(drop_a > 60e5 && rise_b > 15e5, "{drop_a} {rise_b}");
+    // States at rtol 1e-9: 1e-6 of each pressure change; the force follows.
+    assert!(e_a < 1e-6 * drop_a && e_b < 1e-6 * rise_b, "{e_a} {e_b}");
+    assert!(e_f < 1e-6 * (drop_a * a_a + rise_b * a_b), "{e_f}");
+}
+
+#[test]
 fn accumulator_pressure_follows_polytropic_law() {
     // AccumulatorFill.mo: p0 = 50 bar, V0 = 1 l, n = 1.4, V_dead = 10 cm3, E = 1.5 GPa;
     // starts at 60 bar and takes Q = 0.1 l/s for 4 s (0.4 l). Stored volume above the
