@@ -93,6 +93,60 @@ fn by_differences(sys: &mut System, y: &[f64], yp: &[f64], cj: f64, rel: f64) ->
     j
 }
 
+/// The entry farthest from central differences, relative to what the differences can
+/// resolve, if any is beyond it: `(index, error, allowed)`, and the worst ratio.
+///
+/// Each entry is compared with the closest of the steps (a wrong entry is off at every
+/// step). What is allowed scales with the entry, with the differences' own disagreement
+/// between neighbouring steps, and with their rounding floor, never with a floor of 1:
+/// 1e-6 |entry| + 10 min_k |fd_k - fd_(k+1)| + 10 eps S_i / h_j, where S_i =
+/// sum_k |J_ik| max(|y_k|, 1) is the size of row i's terms and h_j = 1e-3 max(|y_j|, 1) the
+/// largest step. Entries below that floor (a leakage of 1e-14 in a row of flows of 1) are
+/// what differences cannot see; [`resolvable`] says which are judged.
+fn off_differences(
+    runtime: &[f64],
+    fds: &[Vec<f64>],
+    y: &[f64],
+) -> (Option<(usize, f64, f64)>, f64) {
+    let mut bad = None;
+    let mut worst = 0.0f64;
+    for (i, &x) in runtime.iter().enumerate() {
+        let err = fds
+            .iter()
+            .map(|fd| (x - fd[i]).abs())
+            .fold(f64::INFINITY, f64::min);
+        let ratio = err / allowed(runtime, fds, y, i);
+        if (ratio.is_nan() || ratio > 1.0) && bad.is_none() {
+            bad = Some((i, err, allowed(runtime, fds, y, i)));
+        }
+        if ratio > worst || ratio.is_nan() {
+            worst = ratio;
+        }
+    }
+    (bad, worst)
+}
+
+/// What [`off_differences`] allows entry `i` (row-major, n = y.len()) to differ by.
+fn allowed(runtime: &[f64], fds: &[Vec<f64>], y: &[f64], i: usize) -> f64 {
+    let n = y.len();
+    let (row, col) = (i / n, i % n);
+    let noise = fds
+        .windows(2)
+        .map(|w| (w[0][i] - w[1][i]).abs())
+        .fold(f64::INFINITY, f64::min);
+    let size: f64 = (0..n)
+        .map(|k| runtime[row * n + k].abs() * y[k].abs().max(1.0))
+        .sum();
+    let floor = f64::EPSILON * size / (1e-3 * y[col].abs().max(1.0));
+    1e-6 * runtime[i].abs() + 10.0 * noise + 10.0 * floor + f64::MIN_POSITIVE
+}
+
+/// Whether central differences can resolve entry `i`: a change of the entry by its own
+/// size exceeds what [`off_differences`] allows.
+fn resolvable(runtime: &[f64], fds: &[Vec<f64>], y: &[f64], i: usize) -> bool {
+    runtime[i] != 0.0 && 2.0 * runtime[i].abs() > allowed(runtime, fds, y, i)
+}
+
 #[test]
 fn iteration_tape_matches_differences_and_entries() {
     let files = [
@@ -106,6 +160,7 @@ fn iteration_tape_matches_differences_and_entries() {
         "models/ValveCylinder.mo",
     ];
     let mut failures = Vec::new();
+    let mut mutants_tried = 0;
     for file in files {
         let mut sys = system(file);
         let n = sys.compiled.n;
@@ -121,32 +176,51 @@ fn iteration_tape_matches_differences_and_entries() {
                 .into_iter()
                 .map(|rel| by_differences(&mut sys, &y, &yp, cj, rel))
                 .collect();
-            let mut worst_fd = 0.0f64;
             for i in 0..n * n {
-                let scale = runtime[i].abs().max(1.0);
-                let exact = (runtime[i] - entries[i]).abs() / scale;
-                if exact > 1e-12 {
+                let scale = runtime[i].abs().max(f64::MIN_POSITIVE);
+                if (runtime[i] - entries[i]).abs() > 1e-12 * scale {
                     failures.push(format!(
                         "{file}, cj = {cj}: entry ({}, {}) is {} from the runtime, {} from the entries",
                         i / n, i % n, runtime[i], entries[i]
                     ));
                 }
-                let d = fds
-                    .iter()
-                    .map(|fd| (runtime[i] - fd[i]).abs() / scale)
-                    .fold(f64::INFINITY, f64::min);
-                worst_fd = worst_fd.max(d);
             }
-            println!("{file}: n = {n}, cj = {cj}: worst relative difference to central differences {worst_fd:.2e}");
-            // The best step is good to 1e-9 for the mechanical models; for the hydraulic
-            // ones rounding leaves eps · 1e7 / 1e-3 ≈ 2e-6 (5.4e-6 measured). A wrong or
-            // missing term is off by far more than 1e-4.
-            if worst_fd.is_nan() || worst_fd > 1e-4 {
+            let (bad, worst) = off_differences(&runtime, &fds, &y);
+            println!(
+                "{file}: n = {n}, cj = {cj}: worst |entry - differences| / allowed {worst:.2e}"
+            );
+            if let Some((i, err, allowed)) = bad {
                 failures.push(format!(
-                    "{file}, cj = {cj}: iteration matrix differs from central differences by {worst_fd:.2e}"
+                    "{file}, cj = {cj}: entry ({}, {}) = {} is {err:.2e} from central differences (allowed {allowed:.2e})",
+                    i / n, i % n, runtime[i]
                 ));
+            }
+            // The check must see a wrong small entry: every resolvable entry below 1e-5
+            // flipped and tripled (a mutation that passed the former max(|entry|, 1)
+            // scaling) fails it.
+            let mutated: Vec<f64> = (0..n * n)
+                .map(|i| {
+                    let x = runtime[i];
+                    if x.abs() < 1e-5 && resolvable(&runtime, &fds, &y, i) {
+                        -3.0 * x
+                    } else {
+                        x
+                    }
+                })
+                .collect();
+            if mutated != runtime {
+                mutants_tried += 1;
+                if off_differences(&mutated, &fds, &y).0.is_none() {
+                    failures.push(format!(
+                        "{file}, cj = {cj}: small entries flipped and tripled pass the comparison"
+                    ));
+                }
             }
         }
     }
+    assert!(
+        mutants_tried >= 3,
+        "only {mutants_tried} matrices have small entries"
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
