@@ -10,9 +10,11 @@ mod components_common;
 use components_common::{flatten, render, Memory};
 use oleo::solve::simulate::{SimOptions, Simulation};
 
-/// Both runs of one model: (full, eliminated, unknowns full, unknowns eliminated).
-fn both(file: &str, model: Option<&str>, stop: Option<f64>) -> (Memory, Memory, usize, usize) {
+/// Both runs of one model: (full, eliminated, unknowns full, unknowns eliminated), and
+/// each column's unit (empty where it has none).
+fn both(file: &str, model: Option<&str>, stop: Option<f64>) -> (Runs, usize, usize) {
     let mut out = Vec::new();
+    let mut units = Vec::new();
     for eliminate in [false, true] {
         let (lib, flat) = flatten(file, model, &[]);
         let mut sim = Simulation::with_elimination(&flat, eliminate)
@@ -25,21 +27,50 @@ fn both(file: &str, model: Option<&str>, stop: Option<f64>) -> (Memory, Memory, 
         let stats = sim
             .run(&opts, &mut mem)
             .unwrap_or_else(|e| panic!("{file}: {}", render(&lib, &e)));
+        units = mem
+            .names
+            .iter()
+            .map(|n| {
+                flat.var_id(n)
+                    .and_then(|v| flat.variables[v].unit.clone())
+                    .unwrap_or_default()
+            })
+            .collect();
         out.push((mem, stats.unknowns));
     }
     let (elim, n_elim) = out.pop().expect("two runs");
     let (full, n_full) = out.pop().expect("two runs");
-    (full, elim, n_full, n_elim)
+    (Runs { full, elim, units }, n_full, n_elim)
 }
 
-/// Largest difference over all columns and rows, relative to each column's size (plus 1,
-/// so columns near zero are compared absolutely).
-fn worst_difference(full: &Memory, elim: &Memory) -> (f64, String) {
+/// The full and the eliminated run of one model, and the columns' units.
+struct Runs {
+    full: Memory,
+    elim: Memory,
+    units: Vec<String>,
+}
+
+/// Largest difference over all columns and rows, relative to each column's own range;
+/// a column that stays near zero (a free end's force: 0 in one run, 1e-11 in the other)
+/// is compared with 1e-6 of the largest range among the columns of its unit (the
+/// algebraic unknowns are converged relative to the quantities they balance, not to 1).
+fn worst_difference(runs: &Runs) -> (f64, String) {
+    let (full, elim) = (&runs.full, &runs.elim);
     assert_eq!(full.names, elim.names, "the same columns");
     assert_eq!(full.time, elim.time, "the same rows");
+    let range: Vec<f64> = (0..full.names.len())
+        .map(|c| full.rows.iter().fold(0.0f64, |a, r| a.max(r[c].abs())))
+        .collect();
+    let mut by_unit: std::collections::HashMap<&str, f64> = Default::default();
+    for (u, r) in runs.units.iter().zip(&range) {
+        let m = by_unit.entry(u.as_str()).or_insert(0.0);
+        *m = m.max(*r);
+    }
     let mut worst = (0.0, String::new());
     for (c, name) in full.names.iter().enumerate() {
-        let scale = 1.0 + full.rows.iter().fold(0.0f64, |a, r| a.max(r[c].abs()));
+        let scale = range[c]
+            .max(1e-6 * by_unit[runs.units[c].as_str()])
+            .max(f64::MIN_POSITIVE);
         for (a, b) in full.rows.iter().zip(&elim.rows) {
             let d = (a[c] - b[c]).abs() / scale;
             if d > worst.0 || (d.is_nan() && !worst.0.is_nan()) {
@@ -54,9 +85,9 @@ fn worst_difference(full: &Memory, elim: &Memory) -> (f64, String) {
 fn somieski_integrates_its_three_states_only() {
     // psi, omega and the tyre's lateral deflection y are the states (thesis eqs 2.1-2.6);
     // the slip angle, the tyre force and the four moments are explicit.
-    let (full, elim, n_full, n_elim) = both("models/ShimmySomieski.mo", None, Some(0.5));
+    let (runs, n_full, n_elim) = both("models/ShimmySomieski.mo", None, Some(0.5));
     assert_eq!((n_full, n_elim), (10, 3));
-    let (d, col) = worst_difference(&full, &elim);
+    let (d, col) = worst_difference(&runs);
     println!("Somieski: worst relative difference {d:.3e} in {col}");
     assert!(d <= 1e-6, "{col}: {d:.3e}");
 }
@@ -93,8 +124,8 @@ fn every_sample_model_gives_the_same_results() {
     ];
     let mut failures = Vec::new();
     for &(file, model, stop, left) in cases {
-        let (full, elim, n_full, n_elim) = both(file, model, stop);
-        let (d, col) = worst_difference(&full, &elim);
+        let (runs, n_full, n_elim) = both(file, model, stop);
+        let (d, col) = worst_difference(&runs);
         println!(
             "{file}: {n_full} -> {n_elim} unknowns, worst relative difference {d:.3e} in {col}"
         );
