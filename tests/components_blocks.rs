@@ -259,6 +259,11 @@ fn limiter_and_smooth_saturation() {
         1e-12,
     );
     check(
+        "Limiter, strict (no events)",
+        max_err(t, &r.col("strictLimiter.y"), |t| u(t).clamp(umin, umax)),
+        1e-12,
+    );
+    check(
         "Saturation formula",
         max_err(t, &r.col("saturation.y"), |t| {
             u(t) - sp(u(t) - umax) + sp(umin - u(t))

@@ -323,8 +323,8 @@ fn check_valve_seat_flow_is_laminar_below_its_transition_pressure() {
 
 #[test]
 fn sealed_cylinder_chambers_compress_by_their_own_volumes() {
-    // CylinderSealed.mo: ports closed, rod driven from x = 30 mm at 0.4 mm/s for 0.5 s (far
-    // from mid-stroke, where V_B = V_B0 + A_B (stroke - x) and a wrong V_B0 + A_B x differ
+    // CylinderSealed.mo: ports closed, housing at s = 0.5 m (so x = flange_b.s - flange_a.s
+    // is a difference), rod driven from x = 30 mm at 0.4 mm/s for 0.5 s (far from mid-stroke, where V_B = V_B0 + A_B (stroke - x) and a wrong V_B0 + A_B x differ
     // by a factor 3.7). V/E der(p) = -+A v integrates to p = p0 + E ln(V(0)/V(t)) per
     // chamber, E = 1.5 GPa: p_A falls by 65 bar, p_B rises by 16 bar. The rod force is
     // f = p_A A_A - p_B A_B - p_amb (A_A - A_B) - d v.

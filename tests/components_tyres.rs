@@ -479,6 +479,32 @@ fn lateral_shift_pulse_on_the_linear_relaxation_gear_matches_the_exact_response(
 }
 
 #[test]
+fn lateral_shift_pulse_on_the_string_tyre_gear_matches_the_linear_response() {
+    // models/ShimmyPulse.mo (the string tyre) with a 10 um pulse instead of 10 mm: the
+    // slip stays below 7e-4 rad, where the string tyre's laws are linear (F_y clamps at 5
+    // degrees; M_z = c_Ma F_z (alpha_g/pi) sin(pi alpha/alpha_g) departs from its slope by
+    // (pi alpha/alpha_g)^2/6 = 2.4e-5), so the response is 1e-3 times the exact one of the
+    // linear relaxation gear with the same Table 2.1 data. Tolerance 1e-4. The tyre's
+    // state is its deflection y, with alpha = (y + y_shift)/sigma; a flipped shift
+    // (y - y_shift) swings the gear the other way.
+    let r = run("models/ShimmyPulse.mo", None, &["shift=1e-5"], Some(1e-9));
+    let refr = read_csv(root().join("tests/reference/linear_gear_pulse.csv")).unwrap();
+    let rows = refr.time().unwrap().len();
+    assert_eq!(rows, 601);
+    assert_same_times(&r.time[..rows], refr.time().unwrap());
+    for (ours, theirs) in [
+        ("inertia.phi", "psi"),
+        ("inertia.w", "omega"),
+        ("tyre.alpha", "alpha"),
+    ] {
+        let linear: Vec<f64> = refr.column(theirs).unwrap().iter().map(|x| 1e-3 * x).collect();
+        let d = rel_diff(&r.col(ours)[..rows], &linear);
+        eprintln!("ShimmyPulse (10 um) {ours}: relative difference {d:.2e} (tolerance 1e-4)");
+        assert!(d < 1e-4, "{ours}: relative difference {d}");
+    }
+}
+
+#[test]
 fn lateral_shift_pulse_on_the_magic_formula_gear_matches_scipy_reference() {
     // models/ShimmyMagicFormulaPulse.mo against SciPy (Radau 1e-10, cross-checked with
     // DOP853 1e-12 to 7e-13): at rtol 1e-9 within 4e-7 of each state's range over 1 s

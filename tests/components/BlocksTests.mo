@@ -102,9 +102,12 @@ package BlocksTests
     "Limiter (events) and Saturation (smooth) on u = 2 sin(2 pi t), limits uMax = 1, uMin = -0.5"
     Oleo.Blocks.Sources.Sine u(amplitude = 2, f = 1);
     Oleo.Blocks.Nonlinear.Limiter limiter(uMax = 1, uMin = -0.5);
+    Oleo.Blocks.Nonlinear.Limiter strictLimiter(uMax = 1, uMin = -0.5, strict = true)
+      "the same limits without events (noEvent)";
     Oleo.Blocks.Nonlinear.Saturation saturation(uMax = 1, uMin = -0.5, delta = 0.05);
   equation
     connect(u.y, limiter.u);
+    connect(u.y, strictLimiter.u);
     connect(u.y, saturation.u);
     annotation(experiment(StopTime = 1, Interval = 0.001, Tolerance = 1e-6));
     // No states: every output is a function of time. At rtol <= 1e-8 oleo (up to aeae91f) fails at t = 0
