@@ -221,6 +221,25 @@ fn lim_pid_saturation_and_anti_windup() {
         }),
         2e-6,
     );
+
+    // A measurement u_m = 0.25 (wd = 0): e_P = wp u_s - u_m = 0.75, the integrator ramps
+    // 0.75 t/Ti, and the derivative of e_D = -u_m starts at (Td/T_D)(-0.25) and decays:
+    // y = k (0.75 + 1.5 t - 2.5 exp(-100 t)).
+    let r = simulate(
+        BLOCKS,
+        Run {
+            model: Some("BlocksTests.LimPIDTest"),
+            params: &["pid.yMax=100", "measurement.k=0.25"],
+            ..Run::default()
+        },
+    );
+    check(
+        "LimPID with a measurement",
+        max_err(&r.time, &r.col("pid.y"), |t| {
+            2.0 * (0.75 + 1.5 * t - 2.5 * (-100.0 * t).exp())
+        }),
+        2e-6,
+    );
 }
 
 #[test]

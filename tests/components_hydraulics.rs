@@ -335,10 +335,14 @@ fn sealed_cylinder_chambers_compress_by_their_own_volumes() {
     let v_a = |x: f64| 2e-5 + a_a * x;
     let v_b = |x: f64| 2e-5 + a_b * (0.2 - x);
     let (p_a, p_b, f) = (r.col("cyl.p_A"), r.col("cyl.p_B"), r.col("cyl.f"));
+    let (vol_a, vol_b) = (r.col("cyl.V_A"), r.col("cyl.V_B"));
     assert_eq!(r.time.len(), 501);
     let (mut e_a, mut e_b, mut e_f) = (0.0f64, 0.0f64, 0.0f64);
     for (k, &t) in r.time.iter().enumerate() {
         let x = x0 + v * t;
+        // The volumes the model reports are the ones its pressures follow.
+        assert!((vol_a[k] - v_a(x)).abs() < 1e-12 * v_a(x), "V_A at t = {t}");
+        assert!((vol_b[k] - v_b(x)).abs() < 1e-12 * v_b(x), "V_B at t = {t}");
         let pa = p0 + e * (v_a(x0) / v_a(x)).ln();
         let pb = p0 + e * (v_b(x0) / v_b(x)).ln();
         let force = pa * a_a - pb * a_b - P_AMB * (a_a - a_b) - d * v;

@@ -497,7 +497,12 @@ fn lateral_shift_pulse_on_the_string_tyre_gear_matches_the_linear_response() {
         ("inertia.w", "omega"),
         ("tyre.alpha", "alpha"),
     ] {
-        let linear: Vec<f64> = refr.column(theirs).unwrap().iter().map(|x| 1e-3 * x).collect();
+        let linear: Vec<f64> = refr
+            .column(theirs)
+            .unwrap()
+            .iter()
+            .map(|x| 1e-3 * x)
+            .collect();
         let d = rel_diff(&r.col(ours)[..rows], &linear);
         eprintln!("ShimmyPulse (10 um) {ours}: relative difference {d:.2e} (tolerance 1e-4)");
         assert!(d < 1e-4, "{ours}: relative difference {d}");
