@@ -125,16 +125,19 @@ def tyre(alpha, p):
     return fy, df, mz, dmz
 
 
-def rhs(p):
+def rhs(p, ys=0.0):
+    """Right-hand side and Jacobian in (psi, omega, alpha_s); the slip is alpha = alpha_s +
+    ys/sigma with a lateral shift ys of the ground track (0 here: alpha_s = alpha)."""
     def f(t, x):
-        psi, om, al = x
+        psi, om, als = x
+        al = als + ys / p["sigma"]
         fy, _, mz, _ = tyre(al, p)
         dom = (p["c"] * psi + p["k"] * om + (mz - p["e"] * fy) + p["kappa"] / p["V"] * om) / p["I_z"]
         dal = p["V"] / p["sigma"] * (psi + (p["e"] - p["a"]) * om / p["V"] - al)
         return [om, dom, dal]
 
     def jac(t, x):
-        _, _, al = x
+        al = x[2] + ys / p["sigma"]
         _, df, _, dmz = tyre(al, p)
         return [[0.0, 1.0, 0.0],
                 [p["c"] / p["I_z"], (p["k"] + p["kappa"] / p["V"]) / p["I_z"],

@@ -42,7 +42,7 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from make_magic_formula import params, tyre  # noqa: E402
+from make_magic_formula import params, rhs  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHIFT, T0, T1 = 0.01, 0.05, 0.06   # the pulse: [T0, T1), 10 ms
@@ -53,34 +53,13 @@ def y_shift(t):
     return SHIFT if T0 <= t < T1 else 0.0
 
 
-def mf_rhs(p, ys):
-    """Right-hand side and Jacobian in (psi, omega, alpha_s) with y_shift = ys."""
-    def f(t, x):
-        psi, om, als = x
-        al = als + ys / p["sigma"]
-        fy, _, mz, _ = tyre(al, p)
-        dom = (p["c"] * psi + p["k"] * om + (mz - p["e"] * fy) + p["kappa"] / p["V"] * om) / p["I_z"]
-        dals = p["V"] / p["sigma"] * (psi + (p["e"] - p["a"]) * om / p["V"] - al)
-        return [om, dom, dals]
-
-    def jac(t, x):
-        al = x[2] + ys / p["sigma"]
-        _, df, _, dmz = tyre(al, p)
-        return [[0.0, 1.0, 0.0],
-                [p["c"] / p["I_z"], (p["k"] + p["kappa"] / p["V"]) / p["I_z"],
-                 (dmz - p["e"] * df) / p["I_z"]],
-                [p["V"] / p["sigma"], (p["e"] - p["a"]) / p["sigma"], -p["V"] / p["sigma"]]]
-
-    return f, jac
-
-
 def mf_pulse(grid, method, rtol, atol):
     p = params(y_0=0.0)
     x = np.zeros(3)
     out = [x.copy()]
     for t0, t1 in zip(grid[:-1], grid[1:]):
         # Output instants fall on the pulse's edges, so y_shift is constant on each piece.
-        f, jac = mf_rhs(p, y_shift(0.5 * (t0 + t1)))
+        f, jac = rhs(p, y_shift(0.5 * (t0 + t1)))
         kw = dict(method=method, rtol=rtol, atol=atol)
         if method == "Radau":
             kw["jac"] = jac
