@@ -181,6 +181,39 @@ fn bouncing_ball_matches_closed_form_impacts() {
         h.iter().all(|x| *x > -1e-6),
         "the ball went through the floor"
     );
+    // Each impact of the closed form (bouncing_ball_impacts.csv) within the run: the rows
+    // either side lie on the parabolas through it, v = v_before - g (t - t_k) before and
+    // v_after - g (t - t_k) after, so the impact time and the reinit are both checked.
+    let impacts = reference("bouncing_ball_impacts.csv");
+    let (ti, vb, va) = (
+        impacts.column("time").unwrap(),
+        impacts.column("v_before").unwrap(),
+        impacts.column("v_after").unwrap(),
+    );
+    let (v, g) = (r.col("v"), 9.81);
+    let mut compared = 0;
+    for k in 0..ti.len() {
+        let Some(j) = r.time.iter().position(|&t| t > ti[k]) else {
+            continue;
+        };
+        compared += 1;
+        let before = vb[k] - g * (r.time[j - 1] - ti[k]);
+        let after = va[k] - g * (r.time[j] - ti[k]);
+        assert!(
+            (v[j - 1] - before).abs() < 1e-6,
+            "v before impact {k}: {} vs {before}",
+            v[j - 1]
+        );
+        assert!(
+            (v[j] - after).abs() < 1e-6,
+            "v after impact {k}: {} vs {after}",
+            v[j]
+        );
+    }
+    // The run ends at 2.5 s: impacts 1 to 4 of the 6 before 3 s.
+    assert_eq!(compared, 4, "impacts compared");
+    let rebounds = v.windows(2).filter(|w| w[0] < 0.0 && w[1] > 0.0).count();
+    assert_eq!(rebounds, 4, "rebounds in the run");
 }
 
 #[test]
@@ -188,13 +221,19 @@ fn robertson_stiff_dae_matches_published_values() {
     let r = run("tests/sim/Robertson.mo", &[], None, None);
     let refr = reference("robertson.csv");
     let (rt, names) = (refr.time().unwrap(), ["y1", "y2", "y3"]);
+    // The reference instants up to 40 s (0, 0.4, 4, 40) must all be rows of the run: a
+    // changed output grid must not shrink the comparison to t = 0.
+    let mut compared = 0;
     for (k, &t) in rt.iter().enumerate() {
         if t > 40.0 + 1e-9 {
             break;
         }
-        let Some(row) = r.time.iter().position(|x| (x - t).abs() < 1e-9) else {
-            continue;
-        };
+        let row = r
+            .time
+            .iter()
+            .position(|x| (x - t).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no row at the reference instant t = {t}"));
+        compared += 1;
         for name in names {
             let (ours, theirs) = (r.col(name)[row], refr.column(name).unwrap()[k]);
             // rtol 1e-8 with atol 1e-10: 1e-5 relative (y2 is 1e-5 small, so its
@@ -205,6 +244,7 @@ fn robertson_stiff_dae_matches_published_values() {
             );
         }
     }
+    assert_eq!(compared, 4, "reference instants compared");
 }
 
 #[test]
