@@ -14,9 +14,7 @@
 //! on `x/y`; `div` truncates towards zero.
 
 use crate::ast::BinOp;
-use crate::flat::{
-    Builtin, Equation, Expr, FlatModel, ScalarType, VarId, Variability, Variable, WhenAction,
-};
+use crate::flat::{Builtin, Equation, Expr, FlatModel, ScalarType, VarId, Variability, Variable};
 
 /// Prefix of the hidden counters (not a valid Modelica name, so never a clash).
 pub const HIDDEN: &str = "$jump";
@@ -122,23 +120,7 @@ pub fn expand_jumps(m: &FlatModel) -> (FlatModel, Vec<Jump>) {
 /// Variables that change continuously during integration: Real unknowns that no `when`
 /// or algorithm assigns (those change at events only) and that are not inputs.
 fn varying_variables(m: &FlatModel) -> Vec<bool> {
-    let mut at_events = vec![false; m.variables.len()];
-    for eq in &m.equations {
-        if let Equation::When { branches, .. } = eq {
-            for (_, acts) in branches {
-                for a in acts {
-                    if let WhenAction::Assign { var, .. } = a {
-                        at_events[*var] = true;
-                    }
-                }
-            }
-        }
-    }
-    for a in &m.algorithms {
-        for v in &a.outputs {
-            at_events[*v] = true;
-        }
-    }
+    let at_events = crate::structure::assigned_at_events(m);
     m.variables
         .iter()
         .enumerate()

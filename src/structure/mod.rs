@@ -36,11 +36,10 @@ pub struct Split {
     pub discrete_equations: Vec<(usize, VarId)>,
 }
 
-/// Split the model into its continuous and discrete parts. `eliminated[v]` marks
-/// variables alias elimination removed (they are neither unknowns nor known).
-pub fn split(m: &FlatModel, eliminated: &[bool]) -> Result<Split, Vec<Diagnostic>> {
-    let n = m.variables.len();
-    let mut at_events = vec![false; n];
+/// Per variable, whether a `when` or an algorithm assigns it: such variables change at
+/// events only.
+pub fn assigned_at_events(m: &FlatModel) -> Vec<bool> {
+    let mut at_events = vec![false; m.variables.len()];
     for eq in &m.equations {
         if let Equation::When { branches, .. } = eq {
             for (_, acts) in branches {
@@ -57,6 +56,14 @@ pub fn split(m: &FlatModel, eliminated: &[bool]) -> Result<Split, Vec<Diagnostic
             at_events[*v] = true;
         }
     }
+    at_events
+}
+
+/// Split the model into its continuous and discrete parts. `eliminated[v]` marks
+/// variables alias elimination removed (they are neither unknowns nor known).
+pub fn split(m: &FlatModel, eliminated: &[bool]) -> Result<Split, Vec<Diagnostic>> {
+    let n = m.variables.len();
+    let at_events = assigned_at_events(m);
     let mut discrete = Vec::new();
     let mut unknowns = Vec::new();
     let mut unknown_index = vec![None; n];
