@@ -283,14 +283,21 @@ pub enum Argument {
         description: Option<String>,
         span: Span,
     },
-    /// `redeclare ...` and `replaceable ...` element redeclarations — kept to report.
-    Redeclare { span: Span },
+    /// `redeclare [each] [final] <component or short class>` and `replaceable ...` in a
+    /// modification: the element replaces the one of that name (spec 7.3).
+    Redeclare {
+        each: bool,
+        final_: bool,
+        /// An [`Element::Component`] or an [`Element::Class`] (a short class definition).
+        element: Box<Element>,
+        span: Span,
+    },
 }
 
 impl Argument {
     pub fn span(&self) -> Span {
         match self {
-            Argument::Modify { span, .. } | Argument::Redeclare { span } => *span,
+            Argument::Modify { span, .. } | Argument::Redeclare { span, .. } => *span,
         }
     }
 }

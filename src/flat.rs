@@ -58,6 +58,13 @@ impl StateSelect {
         })
     }
 
+    /// The value of `StateSelect.<literal>` (1 = never ... 5 = always).
+    pub fn from_index(k: usize) -> Option<StateSelect> {
+        ["never", "avoid", "default", "prefer", "always"]
+            .get(k.checked_sub(1)?)
+            .and_then(|n| StateSelect::from_name(n))
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             StateSelect::Never => "never",
@@ -563,6 +570,8 @@ pub struct Variable {
     pub unit: Option<String>,
     pub display_unit: Option<String>,
     pub state_select: StateSelect,
+    /// For a variable of an enumeration type: its literals (the value k is the k-th).
+    pub enumeration: Option<std::sync::Arc<[String]>>,
     pub description: Option<String>,
     pub protected: bool,
     /// The declaration.
@@ -604,6 +613,7 @@ impl Variable {
             unit: None,
             display_unit: None,
             state_select: StateSelect::Default,
+            enumeration: None,
             description: None,
             protected: false,
             span,

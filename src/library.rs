@@ -71,6 +71,8 @@ pub struct Library {
     lowest_guard_hit: usize,
     /// Entries of each root folder, listed once (for "did you mean" suggestions).
     root_entries: Option<Rc<Vec<String>>>,
+    /// The predefined classes, once parsed.
+    prelude: Option<Vec<(String, ClassId)>>,
 }
 
 /// What a name resolved to in lexical lookup.
@@ -84,7 +86,25 @@ pub enum Found {
         name: String,
         rest: Vec<String>,
     },
+    /// A literal of an enumeration type: `StateSelect.prefer`, `Init.SteadyState`. Its
+    /// value is `index` (1-based, spec 4.9.5: `Integer(E.first) = 1`).
+    EnumLiteral {
+        class: ClassId,
+        index: usize,
+    },
 }
+
+/// Classes every model can use without a library (spec 4.9: the predefined enumeration
+/// types). Looked up after the user's files and the library path, so a class of the same
+/// name there wins.
+const PRELUDE: &str = "\
+type StateSelect = enumeration(never \"Do not use as state at all.\", \
+  avoid \"Use as state, if it cannot be avoided (but only if variable appears differentiated and no other potential state with attribute default, prefer, or always can be selected).\", \
+  default \"Use as state if appropriate, but only if variable appears differentiated.\", \
+  prefer \"Prefer it as state over those having the default, avoid, or never attribute.\", \
+  always \"Do use it as a state.\");
+type AssertionLevel = enumeration(warning, error);
+";
 
 const MAX_LOOKUP_DEPTH: usize = 64;
 
@@ -339,6 +359,42 @@ impl Library {
                 if let Some(id) = self.load_class_file(&file, name, None) {
                     return Some(id);
                 }
+            }
+        }
+        self.prelude_class(name)
+    }
+
+    /// A predefined class of [`PRELUDE`], parsed the first time one is needed.
+    fn prelude_class(&mut self, name: &str) -> Option<ClassId> {
+        if self.prelude.is_none() {
+            let file = self.sources.add("<built-in>", PRELUDE);
+            let (tree, _) = syntax::parse(file, PRELUDE);
+            let mut ids = Vec::new();
+            for def in tree.map(|t| t.classes).unwrap_or_default() {
+                let n = def.name.name.clone();
+                ids.push((n, self.push_class(def, None, None)));
+            }
+            self.prelude = Some(ids);
+        }
+        self.prelude
+            .as_ref()?
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, id)| *id)
+    }
+
+    /// The literals of an enumeration type, following short definitions (`type E2 = E`);
+    /// `None` when `id` is not an enumeration.
+    pub fn enumeration_literals(&mut self, id: ClassId) -> Option<Vec<String>> {
+        let mut cur = id;
+        for _ in 0..MAX_LOOKUP_DEPTH {
+            let def = self.classes[cur.0 as usize].def.clone();
+            match &def.body {
+                ClassBody::Enumeration(e) => {
+                    return Some(e.literals.iter().map(|(l, _)| l.name.clone()).collect())
+                }
+                ClassBody::Short(_) => cur = self.short_base(cur, 0)?,
+                _ => return None,
             }
         }
         None
@@ -641,6 +697,11 @@ impl Library {
                 format!("`{}` is a component, not a class", name.dotted()),
             )
             .at(name.span)),
+            Found::EnumLiteral { .. } => Err(Diagnostic::new(
+                Code::UnknownClass,
+                format!("`{}` is an enumeration literal, not a class", name.dotted()),
+            )
+            .at(name.span)),
         }
         .map_err(|d: Diagnostic| if d.span.is_none() { d.at(name.span) } else { d })
     }
@@ -688,6 +749,34 @@ impl Library {
             if let Some(c) = self.member_class(cur, p, depth) {
                 cur = c;
                 continue;
+            }
+            if let Some(literals) = self.enumeration_literals(cur) {
+                if let Some(k) = literals.iter().position(|l| l == p) {
+                    if i + 1 == parts.len() {
+                        return Ok(Found::EnumLiteral {
+                            class: cur,
+                            index: k + 1,
+                        });
+                    }
+                    let full = self.classes[cur.0 as usize].full_name.clone();
+                    return Err(Diagnostic::new(
+                        Code::UnknownName,
+                        format!(
+                            "`{full}.{p}` is an enumeration literal and has no element `{}`",
+                            parts[i + 1]
+                        ),
+                    ));
+                }
+                let full = self.classes[cur.0 as usize].full_name.clone();
+                let mut d = Diagnostic::new(
+                    Code::UnknownName,
+                    format!("the enumeration `{full}` has no literal `{p}`"),
+                );
+                d = match closest(p, literals.iter().cloned()) {
+                    Some(s) => d.with_help(format!("did you mean `{full}.{s}`?")),
+                    None => d.with_help(format!("its literals are {}", literals.join(", "))),
+                };
+                return Err(d);
             }
             if let Some(owner) = self.member_component(cur, p, depth) {
                 return Ok(Found::Component {
@@ -738,6 +827,7 @@ impl Library {
                             name,
                             rest: parts[1..].to_vec(),
                         }),
+                        lit @ Found::EnumLiteral { .. } => Ok(lit),
                     };
                 }
                 if self.classes[s.0 as usize].def.encapsulated {

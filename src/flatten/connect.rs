@@ -293,7 +293,7 @@ impl<'a> Flattener<'a> {
     }
 }
 
-fn ref_text(r: &ast::ComponentRef) -> String {
+pub(crate) fn ref_text(r: &ast::ComponentRef) -> String {
     r.parts
         .iter()
         .map(|p| {

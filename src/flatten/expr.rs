@@ -10,6 +10,7 @@ use crate::ast::{self, BinOp, ExprKind, UnOp};
 use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::flat::{Builtin, Expr, Value, Variability};
 
+use super::connect::ref_text;
 use super::{unsupported, Flattener, InstKind, Node, Scope};
 use crate::library::Found;
 
@@ -76,6 +77,12 @@ pub(crate) fn show_dims(d: &[usize]) -> String {
                 .join(", ")
         )
     }
+}
+
+/// What a component reference stands for.
+enum Resolved {
+    Node(Node),
+    Value(Val),
 }
 
 /// A resolved subscript: one index or a selection.
@@ -389,8 +396,9 @@ impl<'a> Flattener<'a> {
                 return Ok(Val::S(Expr::Time));
             }
         }
-        let node = match self.resolve_node(r, scope, iters) {
-            Ok(n) => n,
+        let node = match self.resolve_ref(r, scope, iters) {
+            Ok(Resolved::Node(n)) => n,
+            Ok(Resolved::Value(v)) => return Ok(v),
             Err(d) => {
                 let names: Vec<String> = r.parts.iter().map(|p| p.ident.name.clone()).collect();
                 return match builtin_constant(&names) {
@@ -463,6 +471,25 @@ impl<'a> Flattener<'a> {
         scope: Scope,
         iters: &Iters,
     ) -> Result<Node, Diagnostic> {
+        match self.resolve_ref(r, scope, iters)? {
+            Resolved::Node(n) => Ok(n),
+            Resolved::Value(_) => Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!("`{}` is a value, not a component", ref_text(r)),
+            )
+            .at(r.span)),
+        }
+    }
+
+    /// Resolve a component reference: a node (instance slots, then package constants),
+    /// or a value the name stands for (an enumeration literal; an enumeration type, which
+    /// as a range or a dimension means all its literals).
+    fn resolve_ref(
+        &mut self,
+        r: &ast::ComponentRef,
+        scope: Scope,
+        iters: &Iters,
+    ) -> Result<Resolved, Diagnostic> {
         let first = &r.parts[0];
         let mut start: Option<(Node, usize)> = None;
         if let (false, Some(inst)) = (r.global, scope.instance) {
@@ -510,6 +537,18 @@ impl<'a> Flattener<'a> {
                         }
                     }
                 }
+                Ok(Found::EnumLiteral { index, .. }) => {
+                    self.no_class_subscripts(r)?;
+                    return Ok(Resolved::Value(Val::S(Expr::Integer(index as i64))));
+                }
+                Ok(Found::Class(c)) if self.lib.enumeration_literals(c).is_some() => {
+                    self.no_class_subscripts(r)?;
+                    let n = self.lib.enumeration_literals(c).map_or(0, |l| l.len());
+                    return Ok(Resolved::Value(Val::A(
+                        vec![n],
+                        (1..=n as i64).map(Expr::Integer).collect(),
+                    )));
+                }
                 Ok(Found::Class(c)) => {
                     let full = self.lib.get(c).full_name.clone();
                     return Err(Diagnostic::new(
@@ -541,7 +580,19 @@ impl<'a> Flattener<'a> {
             node = self.member_node(node, p)?;
             node = self.apply_subscripts(node, &p.subscripts, scope, iters, p.ident.span)?;
         }
-        Ok(node)
+        Ok(Resolved::Node(node))
+    }
+
+    /// An enumeration literal or type named through classes: none may be subscripted.
+    fn no_class_subscripts(&self, r: &ast::ComponentRef) -> Result<(), Diagnostic> {
+        match r.parts.iter().find(|p| !p.subscripts.is_empty()) {
+            Some(p) => Err(Diagnostic::new(
+                Code::BadSubscript,
+                format!("`{}` is a class and cannot be subscripted", p.ident.name),
+            )
+            .at(p.ident.span)),
+            None => Ok(()),
+        }
     }
 
     fn unknown_name(&self, r: &ast::ComponentRef, scope: Scope) -> Diagnostic {

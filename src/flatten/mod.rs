@@ -21,6 +21,7 @@ mod variability;
 
 use std::collections::HashMap;
 use std::rc::Rc;
+use std::sync::Arc;
 
 use indexmap::IndexMap;
 
@@ -28,7 +29,7 @@ use crate::ast::{self, Causality, ClassBody, ClassKind, Element, Variability};
 use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::eval::{self, EvalError};
 use crate::flat::{self, Expr, FlatModel, ScalarType, Value, VarId};
-use crate::library::{ClassId, Library};
+use crate::library::{ClassId, Found, Library};
 
 pub use balance::{check_balance, matching_in_order, maximum_matching, Balance};
 pub use bounds::{check_parameter_bounds, format_number, Bounds, Side, PARAMETER_TOLERANCE};
@@ -130,6 +131,8 @@ pub(crate) struct TypeInfo {
     pub variability: Variability,
     pub flow: bool,
     pub connector: bool,
+    /// The literals of an enumeration type (its values are the Integers 1..n).
+    pub enumeration: Option<Arc<[String]>>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -651,6 +654,7 @@ impl<'a> Flattener<'a> {
             description: comp.description.clone(),
             span: comp.name.span,
             decl_span: comp.span,
+            enumeration: ty.enumeration.clone(),
         };
         let connector_class = match ty.base {
             TypeBase::Class(c, _) if ty.connector => Some(self.lib.get(c).name.clone()),
@@ -772,6 +776,7 @@ impl<'a> Flattener<'a> {
             variability: Variability::Continuous,
             flow: false,
             connector: false,
+            enumeration: None,
         };
         let lex = Scope {
             instance: None,
@@ -864,8 +869,11 @@ impl<'a> Flattener<'a> {
                         }
                     }
                 }
-                ClassBody::Enumeration(_) => {
-                    return Err(unsupported("enumeration types", def.name.span))
+                ClassBody::Enumeration(e) => {
+                    info.base = TypeBase::Scalar(ScalarType::Integer);
+                    info.enumeration =
+                        Some(e.literals.iter().map(|(l, _)| l.name.clone()).collect());
+                    return Ok(info);
                 }
                 _ => {
                     info.base = TypeBase::Class(c, def.kind);
@@ -906,6 +914,9 @@ impl<'a> Flattener<'a> {
                 ))
             }
             ast::Subscript::Expr(e) => {
+                if let Some(n) = self.enumeration_size(e, scope) {
+                    return Ok(n);
+                }
                 let v = self.eval_expr(e, scope)?;
                 match v.as_i64() {
                     Some(n) if n >= 0 => Ok(n as usize),
@@ -916,6 +927,34 @@ impl<'a> Flattener<'a> {
                     .at(e.span)),
                 }
             }
+        }
+    }
+
+    /// The number of values of a dimension written as a type: `Real x[E]` with `E` an
+    /// enumeration, or `Boolean` (spec 10.1).
+    fn enumeration_size(&mut self, e: &ast::Expr, scope: Scope) -> Option<usize> {
+        let ast::ExprKind::Ref(r) = &e.kind else {
+            return None;
+        };
+        if r.parts.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
+        }
+        if let Some(inst) = scope.instance {
+            if r.parts.len() == 1
+                && self.instances[inst]
+                    .slots
+                    .contains_key(&r.parts[0].ident.name)
+            {
+                return None;
+            }
+        }
+        let names: Vec<String> = r.parts.iter().map(|p| p.ident.name.clone()).collect();
+        if names == ["Boolean"] {
+            return Some(2);
+        }
+        match self.lib.lookup_in(Some(scope.class), r.global, &names, 0) {
+            Ok(Found::Class(c)) => self.lib.enumeration_literals(c).map(|l| l.len()),
+            _ => None,
         }
     }
 
@@ -1123,6 +1162,13 @@ impl<'a> Flattener<'a> {
             v.protected = info.protected;
             v.description = info.description.clone();
             v.top_level_input = top_level_input;
+            if let Some(lits) = &info.enumeration {
+                // An enumeration's start defaults to its first literal (spec 4.9.5).
+                v.start = Some(Expr::Integer(1));
+                v.min = Some(Expr::Integer(1));
+                v.max = Some(Expr::Integer(lits.len() as i64));
+                v.enumeration = Some(lits.clone());
+            }
             if hidden
                 && v.variability == Variability::Continuous
                 && self.instances[inst].kind == InstKind::Package
@@ -1307,10 +1353,17 @@ impl<'a> Flattener<'a> {
             }
             match attr.as_str() {
                 "stateSelect" => {
-                    let s = state_select_literal(&b.expr).ok_or_else(|| {
+                    let e = self.translate_binding(b, b.expr.span)?;
+                    let val = self
+                        .eval_flat(&e)
+                        .map_err(|err| self.eval_error(err, b.expr.span))?;
+                    let s = match val {
+                        Value::Integer(k @ 1..=5) => flat::StateSelect::from_index(k as usize),
+                        _ => None,
+                    };
+                    self.model.variables[v].state_select = s.ok_or_else(|| {
                         Diagnostic::new(Code::TypeMismatch, "stateSelect must be one of StateSelect.never, .avoid, .default, .prefer, .always").at(b.expr.span)
                     })?;
-                    self.model.variables[v].state_select = s;
                 }
                 "unit" | "displayUnit" | "quantity" => {
                     let e = self.translate_binding(b, b.expr.span)?;
@@ -1506,6 +1559,7 @@ pub(crate) struct CompInfo {
     pub description: Option<String>,
     pub span: Span,
     pub decl_span: Span,
+    pub enumeration: Option<Arc<[String]>>,
 }
 
 pub(crate) fn unsupported(what: &str, span: Span) -> Diagnostic {
@@ -1580,16 +1634,6 @@ fn max_variability(a: Variability, b: Variability) -> Variability {
     } else {
         b
     }
-}
-
-fn state_select_literal(e: &ast::Expr) -> Option<flat::StateSelect> {
-    if let ast::ExprKind::Ref(r) = &e.kind {
-        let names: Vec<&str> = r.parts.iter().map(|p| p.ident.name.as_str()).collect();
-        if names.len() == 2 && names[0] == "StateSelect" {
-            return flat::StateSelect::from_name(names[1]);
-        }
-    }
-    None
 }
 
 pub(crate) fn compatible(var: ScalarType, value: ScalarType) -> bool {

@@ -96,7 +96,7 @@ impl Mod {
                     };
                     out.children.insert(first, merged);
                 }
-                ast::Argument::Redeclare { span } => {
+                ast::Argument::Redeclare { span, .. } => {
                     return Err(Diagnostic::new(
                         Code::Unsupported,
                         "not supported yet: `redeclare` in modifiers",

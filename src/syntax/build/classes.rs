@@ -689,13 +689,29 @@ impl Builder {
         let c = self.first(&p)?;
         let span = self.span(&c);
         match c.as_rule() {
-            Rule::element_redeclaration => out.push(Argument::Redeclare { span }),
+            Rule::element_redeclaration => {
+                let flags = (self.has(&c, Rule::kw_each), self.has(&c, Rule::kw_final));
+                let element = self.redeclared_element(&c)?;
+                out.push(Argument::Redeclare {
+                    each: flags.0,
+                    final_: flags.1,
+                    element: Box::new(element),
+                    span,
+                });
+            }
             Rule::inheritance_modification => {
                 self.unsupported(&c, "`break` in an extends modification");
             }
             Rule::element_modification_or_replaceable => {
-                if self.has(&c, Rule::element_replaceable) {
-                    out.push(Argument::Redeclare { span });
+                if let Some(r) = self.find(&c, Rule::element_replaceable) {
+                    let flags = (self.has(&c, Rule::kw_each), self.has(&c, Rule::kw_final));
+                    let element = self.redeclared_element(&r)?;
+                    out.push(Argument::Redeclare {
+                        each: flags.0,
+                        final_: flags.1,
+                        element: Box::new(element),
+                        span,
+                    });
                     return Ok(());
                 }
                 let flags = (self.has(&c, Rule::kw_each), self.has(&c, Rule::kw_final));
@@ -707,6 +723,62 @@ impl Builder {
             _ => return Err(self.internal(&c)),
         }
         Ok(())
+    }
+
+    /// The element of `redeclare ...` / `replaceable ...` in a modification: a short class
+    /// definition or a one-component clause (a constraining clause is not kept).
+    fn redeclared_element(&mut self, p: &P<'_>) -> Build<Element> {
+        let prefixes = ElementPrefixes {
+            redeclare: self.has(p, Rule::kw_redeclare),
+            final_: self.has(p, Rule::kw_final),
+            replaceable: self.has(p, Rule::kw_replaceable),
+            ..ElementPrefixes::default()
+        };
+        for c in p.clone().into_inner() {
+            match c.as_rule() {
+                Rule::element_replaceable => return self.redeclared_element(&c),
+                Rule::short_class_definition => {
+                    let cp = self
+                        .find(&c, Rule::class_prefixes)
+                        .ok_or_else(|| self.missing(&c, "a class kind"))?;
+                    let (partial, kind) = self.class_prefixes(cp)?;
+                    let header = Header {
+                        kind,
+                        partial,
+                        encapsulated: false,
+                        prefixes,
+                        span: self.span(&c),
+                    };
+                    let spec = self
+                        .find(&c, Rule::short_class_specifier)
+                        .ok_or_else(|| self.missing(&c, "a class specifier"))?;
+                    return Ok(Element::Class(self.short_class_specifier(spec, header)?));
+                }
+                Rule::component_clause1 => {
+                    let type_prefixes = self
+                        .find(&c, Rule::type_prefix)
+                        .map(|t| self.type_prefix(&t))
+                        .unwrap_or_default();
+                    let t = self
+                        .find(&c, Rule::type_specifier)
+                        .ok_or_else(|| self.missing(&c, "a type"))?;
+                    let type_spec = TypeSpec {
+                        span: self.span(&t),
+                        name: self.name(t)?,
+                        dims: Vec::new(),
+                    };
+                    let d = self
+                        .find(&c, Rule::component_declaration1)
+                        .ok_or_else(|| self.missing(&c, "a declaration"))?;
+                    let mut comp =
+                        self.component_declaration(d, prefixes, type_prefixes, &type_spec)?;
+                    comp.span = self.span(&c);
+                    return Ok(Element::Component(comp));
+                }
+                _ => {}
+            }
+        }
+        Err(self.missing(p, "a class or component to redeclare"))
     }
 
     /// `name(...) = e "doc"` with its `each` and `final` flags.
