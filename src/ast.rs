@@ -260,7 +260,16 @@ pub struct Component {
     pub condition: Option<Expr>,
     pub description: Option<String>,
     pub annotation: Option<Annotation>,
+    /// `replaceable ... constrainedby T(mods)`: the constraining type and its modifiers.
+    pub constrainedby: Option<Box<Constraining>>,
     pub span: Span,
+}
+
+/// The constraining clause of a replaceable element.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constraining {
+    pub name: Name,
+    pub modification: Option<Vec<Argument>>,
 }
 
 /// `(args) = binding` or `= binding` or `:= binding`.

@@ -674,6 +674,10 @@ impl Library {
         if here {
             return Some(id);
         }
+        if let Some(base) = self.short_base(id, depth) {
+            // `package P = Pa`: P's components are Pa's.
+            return self.member_component(base, name, depth + 1);
+        }
         for &base in self.extends_bases(id, depth).iter() {
             if let Some(c) = self.member_component(base, name, depth + 1) {
                 return Some(c);
@@ -737,8 +741,14 @@ impl Library {
         }
     }
 
+    /// A class made while flattening (a redeclaration `redeclare model M = B(k = 2)`):
+    /// its names are looked up in `parent`, but `parent` does not list it as a member.
+    pub fn add_detached_class(&mut self, def: ClassDef, parent: ClassId) -> ClassId {
+        self.push_class(def, Some(parent), None)
+    }
+
     /// Resolve `parts` inside class `start`: classes, then a component ends the walk.
-    fn resolve_members(
+    pub fn resolve_members(
         &mut self,
         start: ClassId,
         parts: &[String],

@@ -508,11 +508,7 @@ impl<'a> Flattener<'a> {
         }
         if start.is_none() {
             let names: Vec<String> = r.parts.iter().map(|p| p.ident.name.clone()).collect();
-            let found = if r.global {
-                self.lib.lookup_in(None, true, &names, 0)
-            } else {
-                self.lib.lookup_in(Some(scope.class), false, &names, 0)
-            };
+            let found = self.lookup_scoped(scope, r.global, &names);
             match found {
                 Ok(Found::Component { owner, name, rest }) => {
                     let pkg = self.package_instance(owner)?;

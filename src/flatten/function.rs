@@ -39,14 +39,11 @@ impl<'a> Flattener<'a> {
             parts: func.parts.iter().map(|p| p.ident.clone()).collect(),
             span: func.span,
         };
-        let class = self
-            .lib
-            .lookup_class_in(scope.class, &name, 0)
-            .map_err(|d| {
-                let mut d = d.at(func.span);
-                d.message = format!("unknown function `{}`", name.dotted());
-                d
-            })?;
+        let class = self.lookup_class_scoped(scope, &name).map_err(|d| {
+            let mut d = d.at(func.span);
+            d.message = format!("unknown function `{}`", name.dotted());
+            d
+        })?;
         let def = self.lib.get(class).def.clone();
         if !matches!(def.kind, ClassKind::Function | ClassKind::OperatorFunction) {
             return Err(Diagnostic::new(

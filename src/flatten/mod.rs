@@ -33,7 +33,7 @@ use crate::library::{ClassId, Found, Library};
 
 pub use balance::{check_balance, matching_in_order, maximum_matching, Balance};
 pub use bounds::{check_parameter_bounds, format_number, Bounds, Side, PARAMETER_TOLERANCE};
-pub use modifier::{Binding, Mod, Scope};
+pub use modifier::{Binding, Mod, Redeclared, Scope};
 
 pub(crate) type InstanceId = usize;
 
@@ -62,6 +62,9 @@ pub(crate) struct Decl {
     pub class: ClassId,
     pub modifier: Mod,
     pub protected: bool,
+    /// The instance whose replaced classes the type name sees (a redeclaration written
+    /// in an enclosing instance's modifier); `None`: the instance that holds the slot.
+    pub env: Option<InstanceId>,
 }
 
 #[derive(Debug, Clone)]
@@ -106,6 +109,12 @@ pub(crate) struct Instance {
     pub flow: bool,
     /// The component declaration it instantiates (the name), for messages.
     pub decl: Span,
+    /// Its replaceable classes as redeclared (`redeclare package Medium = Water`): the
+    /// class each name stands for inside this instance.
+    pub classes: HashMap<String, ClassId>,
+    /// Names of its `inner` elements already instantiated (their slots no longer hold the
+    /// declaration).
+    pub inners: std::collections::HashSet<String>,
 }
 
 /// Per-variable facts the flattener needs beyond [`flat::Variable`].
@@ -336,6 +345,8 @@ impl<'a> Flattener<'a> {
             variability: Variability::Continuous,
             flow: false,
             decl: Span::default(),
+            classes: HashMap::new(),
+            inners: std::collections::HashSet::new(),
         });
         self.instances.len() - 1
     }
@@ -489,6 +500,38 @@ impl<'a> Flattener<'a> {
                         if prev.comp.span == c.span {
                             continue; // the same declaration inherited twice (diamond)
                         }
+                        if c.prefixes.redeclare {
+                            // `redeclare T x` in a class body replaces the inherited `x`.
+                            check_replaceable(&prev.comp, c.span)?;
+                            let mut comp = c.clone();
+                            comp.condition = comp.condition.or_else(|| prev.comp.condition.clone());
+                            let protected = prev.protected;
+                            let base = match &prev.comp.constrainedby {
+                                Some(cc) => match &cc.modification {
+                                    Some(args) => Mod::from_args(
+                                        args,
+                                        Scope {
+                                            instance: Some(inst),
+                                            class: prev.class,
+                                        },
+                                    )?,
+                                    None => Mod::default(),
+                                },
+                                None => prev.modifier.clone(),
+                            };
+                            let own = modifier::merge(&own, &base, &c.name.name)?;
+                            decls.insert(
+                                c.name.name.clone(),
+                                Decl {
+                                    comp: Rc::new(comp),
+                                    class,
+                                    modifier: own,
+                                    protected,
+                                    env: None,
+                                },
+                            );
+                            continue;
+                        }
                         return Err(Diagnostic::new(
                             Code::Duplicate,
                             format!("`{}` is declared twice", c.name.name),
@@ -496,9 +539,6 @@ impl<'a> Flattener<'a> {
                         .at(c.name.span)
                         .also(prev.comp.name.span, "first declared here")
                         .with_help("rename or remove one of the declarations"));
-                    }
-                    if c.prefixes.inner || c.prefixes.outer {
-                        return Err(unsupported("`inner`/`outer` components", c.span));
                     }
                     if c.type_prefixes.stream {
                         return Err(unsupported("`stream` variables", c.span));
@@ -510,8 +550,18 @@ impl<'a> Flattener<'a> {
                             class,
                             modifier: own,
                             protected,
+                            env: None,
                         },
                     );
+                }
+                Element::Class(def) if def.prefixes.redeclare => {
+                    // `redeclare model M = ...` in a class body: inherited elements that
+                    // name `M` see this class.
+                    if let Some(c) = self.lib.local_class(class, &def.name.name) {
+                        self.instances[inst]
+                            .classes
+                            .insert(def.name.name.clone(), c);
+                    }
                 }
                 Element::Import(_) | Element::Class(_) => {}
             }
@@ -524,8 +574,48 @@ impl<'a> Flattener<'a> {
         for (name, child) in &m.children {
             match decls.get_index_of(name).filter(|i| *i >= start) {
                 Some(i) => {
+                    let redeclared = match child.redeclare.as_deref() {
+                        Some(Redeclared::Component { comp, scope }) => Some((comp.clone(), *scope)),
+                        _ => None,
+                    };
+                    let constraining = match (&redeclared, decls.get_index(i)) {
+                        (Some(_), Some((_, d))) => {
+                            d.comp.constrainedby.clone().map(|cc| (cc, d.class))
+                        }
+                        _ => None,
+                    };
+                    // Replaced with `constrainedby T(mods)`, only those modifiers of the
+                    // original declaration carry over; without one, the declaration's own
+                    // do (its type and modifiers are the constraining type, spec 7.3.2).
+                    let constraining_mod = match constraining {
+                        Some((cc, at)) => Some(match &cc.modification {
+                            Some(args) => Mod::from_args(
+                                args,
+                                Scope {
+                                    instance: Some(inst),
+                                    class: at,
+                                },
+                            )?,
+                            None => Mod::default(),
+                        }),
+                        None => None,
+                    };
                     if let Some((_, d)) = decls.get_index_mut(i) {
-                        d.modifier = modifier::merge(child, &d.modifier, name)?;
+                        let base = constraining_mod.as_ref().unwrap_or(&d.modifier);
+                        d.modifier = modifier::merge(child, base, name)?;
+                        if let Some((comp, scope)) = redeclared {
+                            check_replaceable(&d.comp, child.span.unwrap_or(comp.span))?;
+                            let mut new = comp.as_ref().clone();
+                            new.condition = d.comp.condition.clone();
+                            d.comp = Rc::new(new);
+                            d.class = scope.class;
+                            d.env = scope.instance;
+                        }
+                    }
+                }
+                None if matches!(child.redeclare.as_deref(), Some(Redeclared::Class { .. })) => {
+                    if let Some(Redeclared::Class { def, scope }) = child.redeclare.as_deref() {
+                        self.redeclare_class(inst, class, def, *scope)?;
                     }
                 }
                 None => {
@@ -550,6 +640,154 @@ impl<'a> Flattener<'a> {
         Ok(())
     }
 
+    /// `redeclare model M = B(...)` in a modifier of `inst` (whose class is `class`): `M`
+    /// stands for the new class inside `inst`. A plain alias resolves to its base; a
+    /// definition with modifiers becomes a class of its own, scoped where it was written.
+    fn redeclare_class(
+        &mut self,
+        inst: InstanceId,
+        class: ClassId,
+        def: &ast::ClassDef,
+        scope: Scope,
+    ) -> Result<(), Diagnostic> {
+        let name = &def.name.name;
+        let Some(original) = self.lib.member_class(class, name, 0) else {
+            let full = self.lib.get(class).full_name.clone();
+            return Err(Diagnostic::new(
+                Code::UnknownModifier,
+                format!("`{full}` has no class `{name}` to redeclare"),
+            )
+            .at(def.name.span));
+        };
+        let original_def = self.lib.get(original).def.clone();
+        if !original_def.prefixes.replaceable {
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!("`{name}` is not replaceable and cannot be redeclared"),
+            )
+            .at(def.name.span)
+            .also(
+                original_def.name.span,
+                "declared here without `replaceable`",
+            )
+            .with_help(format!(
+                "declare it `replaceable {} {name} ...`",
+                original_def.kind.keyword()
+            )));
+        }
+        let id = match &def.body {
+            ClassBody::Short(sc)
+                if sc.modification.is_none()
+                    && sc.base.dims.is_empty()
+                    && builtin_type(&sc.base.name).is_none() =>
+            {
+                self.lookup_class_scoped(scope, &sc.base.name)?
+            }
+            _ => {
+                let mut def = def.clone();
+                if let ClassBody::Short(sc) = &mut def.body {
+                    if let Some(c) = self.replaced_class(scope.instance, &sc.base.name) {
+                        // Pin the base the writer's instance sees, by its full name.
+                        let full = self.lib.get(c).full_name.clone();
+                        sc.base.name = global_name(&full, sc.base.name.span);
+                    }
+                }
+                self.lib.add_detached_class(def, scope.class)
+            }
+        };
+        self.instances[inst].classes.insert(name.clone(), id);
+        Ok(())
+    }
+
+    /// `outer T x`: the same element as the nearest enclosing instance's `inner T x`
+    /// (spec 5.4), shared, not copied.
+    fn instantiate_outer(
+        &mut self,
+        inst: InstanceId,
+        comp: &ast::Component,
+    ) -> Result<Node, Diagnostic> {
+        let name = &comp.name.name;
+        let mut up = self.instances[inst].parent;
+        while let Some(a) = up {
+            let is_inner = match self.instances[a].slots.get(name) {
+                Some(Slot::Pending(d)) => d.comp.prefixes.inner,
+                Some(_) => self.instances[a].inners.contains(name),
+                None => false,
+            };
+            if is_inner {
+                let Some(node) = self.ensure_slot(a, name)? else {
+                    return Err(Diagnostic::new(
+                        Code::InvalidUse,
+                        format!("the `inner {name}` that `outer {name}` refers to is a disabled conditional component"),
+                    )
+                    .at(comp.name.span));
+                };
+                self.set_slot(inst, name, node.clone());
+                return Ok(node);
+            }
+            up = self.instances[a].parent;
+        }
+        let path = child_path(&self.instances[inst].path, name);
+        Err(Diagnostic::new(
+            Code::UnknownName,
+            format!(
+                "`outer {name}` (`{path}`) has no matching `inner {name}` in an enclosing model"
+            ),
+        )
+        .at(comp.name.span)
+        .with_help(format!(
+            "declare `inner {} {name}` in the model you simulate",
+            comp.type_spec.name.dotted()
+        )))
+    }
+
+    /// The class a non-global name's first part stands for as redeclared in `inst`.
+    fn replaced_class(&self, inst: Option<InstanceId>, name: &ast::Name) -> Option<ClassId> {
+        if name.global {
+            return None;
+        }
+        let first = name.parts.first()?;
+        self.instances[inst?].classes.get(&first.name).copied()
+    }
+
+    /// Look a class name up from `scope`: a replaceable class as redeclared in the scope's
+    /// instance first, then lexically (spec 7.3: redeclared classes replace the element).
+    pub(crate) fn lookup_class_scoped(
+        &mut self,
+        scope: Scope,
+        name: &ast::Name,
+    ) -> Result<ClassId, Diagnostic> {
+        match self.lookup_scoped(scope, name.global, &name_parts(name))? {
+            Found::Class(c) => Ok(c),
+            _ => Err(Diagnostic::new(
+                Code::UnknownClass,
+                format!("`{}` is not a class", name.dotted()),
+            )
+            .at(name.span)),
+        }
+        .map_err(|d| if d.span.is_none() { d.at(name.span) } else { d })
+    }
+
+    /// Lexical lookup of `parts` from `scope`, seeing the scope instance's redeclared
+    /// classes.
+    pub(crate) fn lookup_scoped(
+        &mut self,
+        scope: Scope,
+        global: bool,
+        parts: &[String],
+    ) -> Result<Found, Diagnostic> {
+        if let (false, Some(inst), Some(first)) = (global, scope.instance, parts.first()) {
+            if let Some(c) = self.instances[inst].classes.get(first).copied() {
+                return self.lib.resolve_members(c, &parts[1..], 0);
+            }
+        }
+        if global {
+            self.lib.lookup_in(None, true, parts, 0)
+        } else {
+            self.lib.lookup_in(Some(scope.class), false, parts, 0)
+        }
+    }
+
     /// Make sure slot `name` of `inst` is instantiated and return its node.
     pub(crate) fn ensure_slot(
         &mut self,
@@ -570,6 +808,9 @@ impl<'a> Flattener<'a> {
             Slot::Pending(decl) => {
                 if let Some(s) = self.instances[inst].slots.get_mut(name) {
                     *s = Slot::Busy(decl.comp.name.span);
+                }
+                if decl.comp.prefixes.inner {
+                    self.instances[inst].inners.insert(name.to_string());
                 }
                 let before = self.model.variables.len();
                 let r = self.instantiate(inst, &decl);
@@ -603,6 +844,9 @@ impl<'a> Flattener<'a> {
     /// Instantiate one declaration. `None` for a disabled conditional component.
     fn instantiate(&mut self, inst: InstanceId, decl: &Decl) -> Result<Option<Node>, Diagnostic> {
         let comp = decl.comp.clone();
+        if comp.prefixes.outer {
+            return self.instantiate_outer(inst, &comp).map(Some);
+        }
         let scope = Scope {
             instance: Some(inst),
             class: decl.class,
@@ -624,7 +868,11 @@ impl<'a> Flattener<'a> {
                 }
             }
         }
-        let ty = self.resolve_type(decl.class, &comp.type_spec)?;
+        let type_scope = Scope {
+            instance: decl.env.or(Some(inst)),
+            class: decl.class,
+        };
+        let ty = self.resolve_type(type_scope, &comp.type_spec)?;
         let mut dims = Vec::new();
         for (position, d) in comp.dims.iter().enumerate() {
             dims.push(self.eval_dim(d, position, scope, &decl.modifier)?);
@@ -765,9 +1013,10 @@ impl<'a> Flattener<'a> {
     /// Resolve a type name through short class definitions to a scalar or a class.
     pub(crate) fn resolve_type(
         &mut self,
-        scope: ClassId,
+        type_scope: Scope,
         spec: &ast::TypeSpec,
     ) -> Result<TypeInfo, Diagnostic> {
+        let scope = type_scope.class;
         let mut info = TypeInfo {
             base: TypeBase::Scalar(ScalarType::Real),
             modifier: Mod::default(),
@@ -793,10 +1042,13 @@ impl<'a> Flattener<'a> {
                 info.base = TypeBase::Scalar(st);
                 return Ok(info);
             }
-            let c = self
-                .lib
-                .lookup_class_in(scope, &name, 0)
-                .map_err(|d| d.at(name.span))?;
+            let c = if name.span == spec.name.span {
+                // The declared name itself: redeclared classes of the instance apply.
+                self.lookup_class_scoped(type_scope, &name)
+            } else {
+                self.lib.lookup_class_in(scope, &name, 0)
+            }
+            .map_err(|d| d.at(name.span))?;
             let node = self.lib.get(c);
             let def = node.def.clone();
             let parent = node.parent.unwrap_or(c);
@@ -952,7 +1204,7 @@ impl<'a> Flattener<'a> {
         if names == ["Boolean"] {
             return Some(2);
         }
-        match self.lib.lookup_in(Some(scope.class), r.global, &names, 0) {
+        match self.lookup_scoped(scope, r.global, &names) {
             Ok(Found::Class(c)) => self.lib.enumeration_literals(c).map(|l| l.len()),
             _ => None,
         }
@@ -1605,6 +1857,46 @@ pub(crate) fn indices(dims: &[usize]) -> Vec<Vec<usize>> {
         out = next;
     }
     out
+}
+
+/// Only an element declared `replaceable` may be redeclared (spec 7.3).
+fn check_replaceable(original: &ast::Component, at: Span) -> Result<(), Diagnostic> {
+    if original.prefixes.replaceable {
+        return Ok(());
+    }
+    Err(Diagnostic::new(
+        Code::InvalidUse,
+        format!(
+            "`{}` is not replaceable and cannot be redeclared",
+            original.name.name
+        ),
+    )
+    .at(at)
+    .also(original.name.span, "declared here without `replaceable`")
+    .with_help(format!(
+        "declare it `replaceable {} {} ...`",
+        original.type_spec.name.dotted(),
+        original.name.name
+    )))
+}
+
+fn name_parts(name: &ast::Name) -> Vec<String> {
+    name.parts.iter().map(|p| p.name.clone()).collect()
+}
+
+/// `.A.B.C` as a global name (every part at `span`).
+fn global_name(full: &str, span: Span) -> ast::Name {
+    ast::Name {
+        global: true,
+        parts: full
+            .split('.')
+            .map(|p| ast::Ident {
+                name: p.to_string(),
+                span,
+            })
+            .collect(),
+        span,
+    }
 }
 
 fn builtin_type(name: &ast::Name) -> Option<ScalarType> {

@@ -1,5 +1,7 @@
 //! Modifiers as a tree, and their merging (outer overrides inner, spec §7.2).
 
+use std::rc::Rc;
+
 use indexmap::IndexMap;
 
 use crate::ast;
@@ -34,11 +36,30 @@ pub struct Mod {
     pub final_: bool,
     /// Where it was written (for "unknown modifier" errors).
     pub span: Option<Span>,
+    /// `redeclare ...`: the element that replaces the one this modifier is for.
+    pub redeclare: Option<Rc<Redeclared>>,
+}
+
+/// A redeclared element with the scope its text was written in (where its type name and
+/// its modifiers' expressions are looked up).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Redeclared {
+    /// `redeclare Sine signal(f = 2)`: a component of a new type. Its own modification is
+    /// already part of the carrying [`Mod`].
+    Component {
+        comp: Rc<ast::Component>,
+        scope: Scope,
+    },
+    /// `redeclare package Medium = Water`, `redeclare type T = Real`: a replaceable class.
+    Class {
+        def: Rc<ast::ClassDef>,
+        scope: Scope,
+    },
 }
 
 impl Mod {
     pub fn is_empty(&self) -> bool {
-        self.binding.is_none() && self.children.is_empty()
+        self.binding.is_none() && self.children.is_empty() && self.redeclare.is_none()
     }
 
     /// Build from the AST form `(args) = binding`, evaluated in `scope`.
@@ -96,15 +117,51 @@ impl Mod {
                     };
                     out.children.insert(first, merged);
                 }
-                ast::Argument::Redeclare { span, .. } => {
-                    return Err(Diagnostic::new(
-                        Code::Unsupported,
-                        "not supported yet: `redeclare` in modifiers",
-                    )
-                    .at(*span)
-                    .with_help(
-                        "write the component with the type you want instead of redeclaring it",
-                    ));
+                ast::Argument::Redeclare {
+                    each,
+                    final_,
+                    element,
+                    span,
+                } => {
+                    let (name, mut m) = match element.as_ref() {
+                        ast::Element::Component(c) => {
+                            let mut m = match &c.modification {
+                                Some(md) => Mod::from_ast(md, scope)?,
+                                None => Mod::default(),
+                            };
+                            m.redeclare = Some(Rc::new(Redeclared::Component {
+                                comp: Rc::new(c.clone()),
+                                scope,
+                            }));
+                            (c.name.name.clone(), m)
+                        }
+                        ast::Element::Class(def) => {
+                            let m = Mod {
+                                redeclare: Some(Rc::new(Redeclared::Class {
+                                    def: Rc::new(def.as_ref().clone()),
+                                    scope,
+                                })),
+                                ..Mod::default()
+                            };
+                            (def.name.name.clone(), m)
+                        }
+                        _ => continue,
+                    };
+                    m.each = *each;
+                    m.final_ = *final_;
+                    m.span = Some(*span);
+                    if let Some(prev) = out.children.get(&name) {
+                        let mut d = Diagnostic::new(
+                            Code::DuplicateModifier,
+                            format!("`{name}` is modified twice"),
+                        )
+                        .at(*span);
+                        if let Some(s) = prev.span {
+                            d = d.also(s, "first modified here");
+                        }
+                        return Err(d.with_help("keep one of the two modifiers"));
+                    }
+                    out.children.insert(name, m);
                 }
             }
         }
@@ -161,6 +218,9 @@ pub fn merge(outer: &Mod, inner: &Mod, name: &str) -> Result<Mod, Diagnostic> {
         return Err(d.with_help("remove this modifier"));
     }
     let mut out = inner.clone();
+    if outer.redeclare.is_some() {
+        out.redeclare.clone_from(&outer.redeclare);
+    }
     if outer.binding.is_some() {
         out.binding = outer.binding.clone();
         out.each = outer.each;

@@ -4,9 +4,9 @@ use pest::iterators::Pair;
 
 use super::{Build, Builder};
 use crate::ast::{
-    Annotation, Argument, Causality, ClassBody, ClassDef, ClassKind, Component, Element,
-    ElementPrefixes, Enumeration, Extends, Ident, Import, ImportKind, LongClass, Modification,
-    Section, ShortClass, StoredDefinition, TypePrefixes, TypeSpec, Variability,
+    Annotation, Argument, Causality, ClassBody, ClassDef, ClassKind, Component, Constraining,
+    Element, ElementPrefixes, Enumeration, Extends, Ident, Import, ImportKind, LongClass,
+    Modification, Section, ShortClass, StoredDefinition, TypePrefixes, TypeSpec, Variability,
 };
 use crate::diagnostics::{Code, Diagnostic};
 use crate::syntax::grammar::Rule;
@@ -416,6 +416,7 @@ impl Builder {
     ) -> Build<()> {
         let first = out.len();
         let mut comment = (None, None);
+        let mut constraining = None;
         for c in p.into_inner() {
             match c.as_rule() {
                 Rule::class_definition => {
@@ -424,12 +425,14 @@ impl Builder {
                 }
                 Rule::component_clause => self.component_clause(c, element, prefixes, out)?,
                 Rule::comment => comment = self.comment(c)?,
-                Rule::kw_replaceable | Rule::constraining_clause => {}
+                Rule::constraining_clause => constraining = Some(self.constraining(c)?),
+                Rule::kw_replaceable => {}
                 _ => return Err(self.internal(&c)),
             }
         }
         for e in &mut out[first..] {
             if let Element::Component(comp) = e {
+                comp.constrainedby.clone_from(&constraining);
                 if comp.description.is_none() {
                     comp.description.clone_from(&comment.0);
                 }
@@ -611,6 +614,7 @@ impl Builder {
         let decl = decl.ok_or_else(|| self.missing(&p, "a declaration"))?;
         let (name, dims, modification) = self.declaration(decl)?;
         Ok(Component {
+            constrainedby: None,
             prefixes,
             type_prefixes,
             type_spec: type_spec.clone(),
@@ -725,6 +729,19 @@ impl Builder {
         Ok(())
     }
 
+    /// `constrainedby T(mods)`.
+    fn constraining(&mut self, p: P<'_>) -> Build<Box<Constraining>> {
+        let t = self
+            .find(&p, Rule::type_specifier)
+            .ok_or_else(|| self.missing(&p, "a type"))?;
+        let name = self.name(t)?;
+        let modification = match self.find(&p, Rule::class_modification) {
+            Some(m) => Some(self.class_modification(m)?),
+            None => None,
+        };
+        Ok(Box::new(Constraining { name, modification }))
+    }
+
     /// The element of `redeclare ...` / `replaceable ...` in a modification: a short class
     /// definition or a one-component clause (a constraining clause is not kept).
     fn redeclared_element(&mut self, p: &P<'_>) -> Build<Element> {
@@ -773,6 +790,9 @@ impl Builder {
                     let mut comp =
                         self.component_declaration(d, prefixes, type_prefixes, &type_spec)?;
                     comp.span = self.span(&c);
+                    if let Some(cc) = self.find(p, Rule::constraining_clause) {
+                        comp.constrainedby = Some(self.constraining(cc)?);
+                    }
                     return Ok(Element::Component(comp));
                 }
                 _ => {}
