@@ -85,3 +85,24 @@ fn outer_elements_are_the_nearest_enclosing_inner_ones() {
     // Shared, not copied: the bodies add no world variables of their own.
     assert!(r.names.iter().all(|n| !n.starts_with("moon.b1.world")));
 }
+
+/// Functions over arrays of unknown size: each call's sizes give the function's sizes.
+#[test]
+fn functions_with_unsized_array_inputs_and_outputs_compute_their_closed_forms() {
+    let r = simulate("tests/sim/ArrayFunctions.mo", Run::default());
+    let cases: [Case; 9] = [
+        ("a", |t| 6.0 * t),
+        ("b", |_| 15.0),
+        ("c[1]", |t| 2.0 * t),
+        ("c[2]", |t| 4.0 * t),
+        ("c[3]", |t| 6.0 * t),
+        ("d[1]", |t| 3.0 * t),
+        ("d[2]", |_| 3.0),
+        ("m", |_| 2.0),
+        // The first table entry not below 2.5.
+        ("e", |_| 3.0),
+    ];
+    for (name, exact) in cases {
+        check(name, max_err(&r.time, &r.col(name), exact), 1e-12);
+    }
+}

@@ -53,8 +53,14 @@ impl<'a> Flattener<'a> {
                 }));
             }
         }
-        self.user_call(func, args, scope, iters, span)
-            .map(|(e, _)| Val::S(e))
+        let call = self.user_call(func, args, scope, iters, span)?;
+        call.output(0).ok_or_else(|| {
+            Diagnostic::new(
+                Code::InvalidUse,
+                "this function has no output to use as a value",
+            )
+            .at(span)
+        })
     }
 
     /// Translate positional arguments (no named ones), checking their count.

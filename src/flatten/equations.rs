@@ -252,7 +252,8 @@ impl<'a> Flattener<'a> {
             )
             .at(span));
         };
-        let (call, n_out) = self.user_call(func, args, scope, iters, rhs.span)?;
+        let call = self.user_call(func, args, scope, iters, rhs.span)?;
+        let n_out = call.outputs.len();
         if targets.len() > n_out {
             return Err(Diagnostic::new(
                 Code::BadArguments,
@@ -266,19 +267,26 @@ impl<'a> Flattener<'a> {
         for (k, t) in targets.iter().enumerate() {
             let Some(t) = t else { continue };
             let l = self.translate(t, scope, iters)?;
-            let l = self.expect_scalar(&l, "a function-call target", t.span)?;
-            let Expr::Call { name, args, .. } = &call else {
-                continue;
-            };
-            out.push(flat::Equation::Equal {
-                lhs: l,
-                rhs: Expr::Call {
-                    name: name.clone(),
-                    args: args.clone(),
-                    output: k,
-                },
-                origin: self.origin(span, scope),
-            });
+            let Some(r) = call.output(k) else { continue };
+            if l.dims() != r.dims() {
+                return Err(Diagnostic::new(
+                    Code::TypeMismatch,
+                    format!(
+                        "output {} of the function has sizes {}, but its target has {}",
+                        k + 1,
+                        super::expr::show_dims(&r.dims()),
+                        super::expr::show_dims(&l.dims())
+                    ),
+                )
+                .at(t.span));
+            }
+            for (lhs, rhs) in l.into_elements().into_iter().zip(r.into_elements()) {
+                out.push(flat::Equation::Equal {
+                    lhs,
+                    rhs,
+                    origin: self.origin(span, scope),
+                });
+            }
         }
         Ok(())
     }

@@ -399,6 +399,9 @@ impl<'a> Flattener<'a> {
         let node = match self.resolve_ref(r, scope, iters) {
             Ok(Resolved::Node(n)) => n,
             Ok(Resolved::Value(v)) => return Ok(v),
+            Err(d) if d.code == Code::NotConstant => {
+                return self.dynamic_subscripts(r, scope, iters).unwrap_or(Err(d))
+            }
             Err(d) => {
                 let names: Vec<String> = r.parts.iter().map(|p| p.ident.name.clone()).collect();
                 return match builtin_constant(&names) {
@@ -408,6 +411,98 @@ impl<'a> Flattener<'a> {
             }
         };
         self.node_value(&node, r)
+    }
+
+    /// `x[i]` with an index known only while simulating (a loop counter in a function, a
+    /// discrete mode): the element chosen by comparing the index with each position.
+    /// `None` when the reference is not of that form (the caller reports the original
+    /// error).
+    fn dynamic_subscripts(
+        &mut self,
+        r: &ast::ComponentRef,
+        scope: Scope,
+        iters: &Iters,
+    ) -> Option<Result<Val, Diagnostic>> {
+        let (last, head) = r.parts.split_last()?;
+        if last.subscripts.is_empty() || head.iter().any(|p| !p.subscripts.is_empty()) {
+            return None;
+        }
+        let mut bare = r.clone();
+        if let Some(p) = bare.parts.last_mut() {
+            p.subscripts.clear();
+        }
+        let whole = match self.resolve_ref(&bare, scope, iters) {
+            Ok(Resolved::Node(n)) => self.node_value(&n, &bare),
+            Ok(Resolved::Value(v)) => Ok(v),
+            Err(e) => Err(e),
+        };
+        let whole = match whole {
+            Ok(v) => v,
+            Err(e) => return Some(Err(e)),
+        };
+        Some(self.select_dynamic(whole, &last.subscripts, scope, iters, last.ident.span))
+    }
+
+    fn select_dynamic(
+        &mut self,
+        whole: Val,
+        subs: &[ast::Subscript],
+        scope: Scope,
+        iters: &Iters,
+        span: Span,
+    ) -> Result<Val, Diagnostic> {
+        let dims = whole.dims();
+        let items = whole.into_elements();
+        if subs.len() > dims.len() {
+            return Err(Diagnostic::new(
+                Code::BadSubscript,
+                format!(
+                    "{} subscripts for an array of {} dimension(s)",
+                    subs.len(),
+                    dims.len()
+                ),
+            )
+            .at(span));
+        }
+        // Per dimension: every position (`:` or beyond the subscripts), or one index
+        // expression (a constant or one evaluated while simulating).
+        let mut chosen: Vec<Option<Expr>> = Vec::new();
+        for (k, n) in dims.iter().enumerate() {
+            match subs.get(k) {
+                None | Some(ast::Subscript::Colon(_)) => chosen.push(None),
+                Some(ast::Subscript::Expr(e)) => {
+                    let mut it = iters.to_vec();
+                    it.push(("end".into(), Value::Integer(*n as i64)));
+                    let v = self.translate(e, scope, &it)?;
+                    let Some(x) = v.scalar() else {
+                        return Err(unsupported(
+                            "an array of indices that is known only while simulating",
+                            e.span,
+                        ));
+                    };
+                    chosen.push(Some(x));
+                }
+            }
+        }
+        let mut strides = vec![1; dims.len()];
+        for k in (0..dims.len().saturating_sub(1)).rev() {
+            strides[k] = strides[k + 1] * dims[k + 1];
+        }
+        let out_dims: Vec<usize> = dims
+            .iter()
+            .zip(&chosen)
+            .filter(|(_, c)| c.is_none())
+            .map(|(n, _)| *n)
+            .collect();
+        let mut out = Vec::new();
+        for free in super::indices(&out_dims) {
+            out.push(pick(&items, &dims, &strides, &chosen, &free, 0, 0));
+        }
+        Ok(if out_dims.is_empty() {
+            Val::S(out.pop().unwrap_or(Expr::Real(0.0)))
+        } else {
+            Val::A(out_dims, out)
+        })
     }
 
     /// The value of a resolved node: variables (constants inlined), or an error for a
@@ -969,4 +1064,84 @@ fn concat_rows(rows: Vec<Val>, span: Span) -> Result<Val, Diagnostic> {
 /// Apply a scalar builtin to every element.
 pub(crate) fn map_builtin(b: Builtin, v: Val) -> Val {
     v.map(&mut |x| Expr::Builtin(b, vec![x]))
+}
+
+/// The element at the chosen positions: free dimensions take the next index of `free`
+/// (1-based), a chosen one branches on its index expression (the last position is the
+/// fallback, as an out-of-range index is an error in Modelica anyway).
+fn pick(
+    items: &[Expr],
+    dims: &[usize],
+    strides: &[usize],
+    chosen: &[Option<Expr>],
+    free: &[usize],
+    k: usize,
+    offset: usize,
+) -> Expr {
+    if k == dims.len() {
+        return items.get(offset).cloned().unwrap_or(Expr::Real(0.0));
+    }
+    match &chosen[k] {
+        None => {
+            let i = free.first().copied().unwrap_or(1);
+            pick(
+                items,
+                dims,
+                strides,
+                chosen,
+                &free[1..],
+                k + 1,
+                offset + (i - 1) * strides[k],
+            )
+        }
+        Some(Expr::Integer(i)) if *i >= 1 && (*i as usize) <= dims[k] => pick(
+            items,
+            dims,
+            strides,
+            chosen,
+            free,
+            k + 1,
+            offset + (*i as usize - 1) * strides[k],
+        ),
+        Some(e) => {
+            let n = dims[k];
+            let mut branches = Vec::new();
+            for i in 1..n {
+                let cond = Expr::Builtin(
+                    Builtin::NoEvent,
+                    vec![Expr::Binary(
+                        BinOp::Eq,
+                        Box::new(e.clone()),
+                        Box::new(Expr::Integer(i as i64)),
+                    )],
+                );
+                branches.push((
+                    cond,
+                    pick(
+                        items,
+                        dims,
+                        strides,
+                        chosen,
+                        free,
+                        k + 1,
+                        offset + (i - 1) * strides[k],
+                    ),
+                ));
+            }
+            let last = pick(
+                items,
+                dims,
+                strides,
+                chosen,
+                free,
+                k + 1,
+                offset + (n.max(1) - 1) * strides[k],
+            );
+            if branches.is_empty() {
+                last
+            } else {
+                Expr::If(branches, Box::new(last))
+            }
+        }
+    }
 }

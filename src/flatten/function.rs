@@ -7,13 +7,22 @@ use crate::ast::{self, Causality, ClassKind};
 use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::flat::{self, Expr, Value, VarId};
 
+use super::expr::Val;
 use super::{remap_expr, remap_statement, Flattener, InstKind, InstanceId, Node, Scope, Slot};
+
+/// An input or output of a function: its sizes and its scalar variables (row-major).
+#[derive(Debug, Clone)]
+pub(crate) struct Port {
+    pub name: String,
+    pub dims: Vec<usize>,
+    pub vars: Vec<VarId>,
+}
 
 #[derive(Debug)]
 pub(crate) struct FnState {
     inst: InstanceId,
-    inputs: Vec<(String, VarId)>,
-    outputs: Vec<(String, VarId)>,
+    inputs: Vec<Port>,
+    outputs: Vec<Port>,
     body: Vec<flat::Statement>,
     span: Span,
     /// Its declaration was rejected (reported once): later calls are follow-on errors.
@@ -24,8 +33,37 @@ pub(crate) type Functions = IndexMap<String, FnState>;
 
 type Iters = [(String, Value)];
 
+/// A translated call of a user function: the scalar arguments, and where each output's
+/// elements are among the function's scalar outputs.
+pub(crate) struct UserCall {
+    pub name: String,
+    pub args: Vec<Expr>,
+    /// (first scalar output, sizes) per declared output.
+    pub outputs: Vec<(usize, Vec<usize>)>,
+}
+
+impl UserCall {
+    /// Output `k` as a value: one call expression per element.
+    pub fn output(&self, k: usize) -> Option<Val> {
+        let (first, dims) = self.outputs.get(k)?;
+        let call = |j: usize| Expr::Call {
+            name: self.name.clone(),
+            args: self.args.clone(),
+            output: first + j,
+        };
+        Some(if dims.is_empty() {
+            Val::S(call(0))
+        } else {
+            let n: usize = dims.iter().product();
+            Val::A(dims.clone(), (0..n).map(call).collect())
+        })
+    }
+}
+
 impl<'a> Flattener<'a> {
-    /// Translate a call of a user function; returns the call and its number of outputs.
+    /// Translate a call of a user function. A function with inputs of unknown size
+    /// (`input Real x[:]`) is instantiated once per combination of argument sizes, so its
+    /// sizes are known inside it (`size(x, 1)`, outputs sized by inputs, `for` ranges).
     pub(crate) fn user_call(
         &mut self,
         func: &ast::ComponentRef,
@@ -33,7 +71,7 @@ impl<'a> Flattener<'a> {
         scope: Scope,
         iters: &Iters,
         span: Span,
-    ) -> Result<(Expr, usize), Diagnostic> {
+    ) -> Result<UserCall, Diagnostic> {
         let name = ast::Name {
             global: func.global,
             parts: func.parts.iter().map(|p| p.ident.clone()).collect(),
@@ -57,8 +95,34 @@ impl<'a> Flattener<'a> {
             .at(func.span));
         }
         let full = self.lib.get(class).full_name.clone();
-        self.declare_function(&full, class)?;
-        let Some(state) = self.functions.get(&full) else {
+        if !args.iterators.is_empty() {
+            return Err(super::unsupported(
+                "reduction iterators on user functions",
+                span,
+            ));
+        }
+        let mut positional = Vec::new();
+        for a in &args.positional {
+            positional.push((self.translate(a, scope, iters)?, a.span));
+        }
+        let mut named = Vec::new();
+        for na in &args.named {
+            named.push((
+                na.name.clone(),
+                self.translate(&na.value, scope, iters)?,
+                na.value.span,
+            ));
+        }
+        let sizes = Sizes {
+            positional: positional.iter().map(|(v, _)| v.dims()).collect(),
+            named: named
+                .iter()
+                .map(|(n, v, _)| (n.name.clone(), v.dims()))
+                .collect(),
+        };
+        let key = sizes.key(&full);
+        self.declare_function(&key, class, &sizes)?;
+        let Some(state) = self.functions.get(&key) else {
             return Err(Diagnostic::new(
                 Code::InvalidUse,
                 format!("function `{full}` could not be prepared"),
@@ -74,91 +138,101 @@ impl<'a> Flattener<'a> {
             .follow_on());
         }
         let inputs = state.inputs.clone();
-        let n_out = state.outputs.len();
-        if !args.iterators.is_empty() {
-            return Err(super::unsupported(
-                "reduction iterators on user functions",
-                span,
-            ));
+        let mut outputs = Vec::new();
+        let mut first = 0;
+        for o in &state.outputs {
+            outputs.push((first, o.dims.clone()));
+            first += o.vars.len();
         }
-        if args.positional.len() > inputs.len() {
+        if positional.len() > inputs.len() {
             return Err(Diagnostic::new(
                 Code::BadArguments,
                 format!(
                     "`{full}` takes {} argument(s), but {} were given",
                     inputs.len(),
-                    args.positional.len()
+                    positional.len()
                 ),
             )
             .at(span));
         }
-        let mut given: Vec<Option<Expr>> = vec![None; inputs.len()];
-        for (k, a) in args.positional.iter().enumerate() {
-            let v = self.translate(a, scope, iters)?;
-            given[k] = Some(self.expect_scalar(&v, "a function argument", a.span)?);
+        let mut given: Vec<Option<(Val, Span)>> = vec![None; inputs.len()];
+        for (k, a) in positional.into_iter().enumerate() {
+            given[k] = Some(a);
         }
-        for na in &args.named {
-            let Some(k) = inputs.iter().position(|(n, _)| *n == na.name.name) else {
+        for (n, v, at) in named {
+            let Some(k) = inputs.iter().position(|p| p.name == n.name) else {
                 return Err(Diagnostic::new(
                     Code::BadArguments,
-                    format!("`{full}` has no input `{}`", na.name.name),
+                    format!("`{full}` has no input `{}`", n.name),
                 )
-                .at(na.name.span));
+                .at(n.span));
             };
             if given[k].is_some() {
                 return Err(Diagnostic::new(
                     Code::BadArguments,
-                    format!("input `{}` is given twice", na.name.name),
+                    format!("input `{}` is given twice", n.name),
                 )
-                .at(na.name.span));
+                .at(n.span));
             }
-            let v = self.translate(&na.value, scope, iters)?;
-            given[k] = Some(self.expect_scalar(&v, "a function argument", na.value.span)?);
+            given[k] = Some((v, at));
         }
         let mut call_args = Vec::new();
-        for (k, g) in given.into_iter().enumerate() {
+        for (port, g) in inputs.iter().zip(given) {
             match g {
-                Some(e) => call_args.push(e),
+                Some((v, at)) => {
+                    if v.dims() != port.dims {
+                        return Err(Diagnostic::new(
+                            Code::TypeMismatch,
+                            format!(
+                                "input `{}` of `{full}` has sizes {}, but the argument has {}",
+                                port.name,
+                                super::expr::show_dims(&port.dims),
+                                super::expr::show_dims(&v.dims())
+                            ),
+                        )
+                        .at(at));
+                    }
+                    call_args.extend(v.into_elements());
+                }
                 None => {
-                    let (iname, iv) = &inputs[k];
-                    let default = self.model.variables[*iv].binding.clone();
-                    let value = default.and_then(|d| self.eval_flat(&d).ok());
-                    match value {
-                        Some(v) => call_args.push(v.to_expr()),
-                        None => {
-                            return Err(Diagnostic::new(
-                                Code::BadArguments,
-                                format!("`{full}` needs its input `{iname}`"),
-                            )
-                            .at(span))
+                    for &iv in &port.vars {
+                        let default = self.model.variables[iv].binding.clone();
+                        match default.and_then(|d| self.eval_flat(&d).ok()) {
+                            Some(v) => call_args.push(v.to_expr()),
+                            None => {
+                                return Err(Diagnostic::new(
+                                    Code::BadArguments,
+                                    format!("`{full}` needs its input `{}`", port.name),
+                                )
+                                .at(span))
+                            }
                         }
                     }
                 }
             }
         }
-        Ok((
-            Expr::Call {
-                name: full,
-                args: call_args,
-                output: 0,
-            },
-            n_out,
-        ))
+        Ok(UserCall {
+            name: key,
+            args: call_args,
+            outputs,
+        })
     }
 
-    /// Instantiate a function once (its locals are hidden variables).
+    /// Instantiate a function once per set of argument sizes (its locals are hidden
+    /// variables).
     fn declare_function(
         &mut self,
-        full: &str,
+        key: &str,
         class: crate::library::ClassId,
+        sizes: &Sizes,
     ) -> Result<(), Diagnostic> {
-        if self.functions.contains_key(full) {
+        if self.functions.contains_key(key) {
             return Ok(());
         }
         let span = self.lib.get(class).def.name.span;
-        let inst = self.new_instance(full.to_string(), None, InstKind::Function);
+        let inst = self.new_instance(key.to_string(), None, InstKind::Function);
         self.functions.insert(
-            full.to_string(),
+            key.to_string(),
             FnState {
                 inst,
                 inputs: vec![],
@@ -168,44 +242,66 @@ impl<'a> Flattener<'a> {
                 failed: false,
             },
         );
-        let r = self.prepare_function(full, class, inst, span);
+        let r = self.prepare_function(key, class, inst, span, sizes);
         if r.is_err() {
-            if let Some(st) = self.functions.get_mut(full) {
+            if let Some(st) = self.functions.get_mut(key) {
                 st.failed = true;
             }
         }
         r
     }
 
-    /// Instantiate a function's variables and translate its algorithm.
+    /// Instantiate a function's variables (inputs of unknown size take the sizes of the
+    /// arguments) and translate its algorithm.
     fn prepare_function(
         &mut self,
         full: &str,
         class: crate::library::ClassId,
         inst: InstanceId,
         span: Span,
+        sizes: &Sizes,
     ) -> Result<(), Diagnostic> {
         self.fill_instance(inst, class, &super::Mod::default())?;
+        let input_names: Vec<String> = self.instances[inst]
+            .slots
+            .iter()
+            .filter_map(|(n, s)| match s {
+                Slot::Pending(d) if d.comp.type_prefixes.causality == Causality::Input => {
+                    Some(n.clone())
+                }
+                _ => None,
+            })
+            .collect();
+        for (k, dims) in sizes.positional.iter().enumerate() {
+            if let Some(n) = input_names.get(k) {
+                self.argument_sizes.insert((inst, n.clone()), dims.clone());
+            }
+        }
+        for (n, dims) in &sizes.named {
+            self.argument_sizes.insert((inst, n.clone()), dims.clone());
+        }
         let names: Vec<String> = self.instances[inst].slots.keys().cloned().collect();
         let mut inputs = Vec::new();
         let mut outputs = Vec::new();
         for n in names {
-            let node = self.ensure_slot(inst, &n)?;
-            let causality = match self.instances[inst].slots.get(&n) {
-                Some(Slot::Done(Node::Var(v))) => Some((self.model.variables[*v].causality, *v)),
-                Some(Slot::Done(Node::Array(..))) => {
-                    return Err(super::unsupported(
-                        "array variables in functions",
-                        self.model.variables.last().map(|v| v.span).unwrap_or(span),
-                    ));
-                }
-                _ => None,
+            let Some(node) = self.ensure_slot(inst, &n)? else {
+                continue;
             };
-            let _ = node;
-            match causality {
-                Some((Causality::Input, v)) => inputs.push((n, v)),
-                Some((Causality::Output, v)) => outputs.push((n, v)),
-                _ => {}
+            let Some((dims, vars)) = scalar_vars(&node) else {
+                continue;
+            };
+            let Some(&first) = vars.first() else {
+                continue;
+            };
+            let port = Port {
+                name: n,
+                dims,
+                vars,
+            };
+            match self.model.variables[first].causality {
+                Causality::Input => inputs.push(port),
+                Causality::Output => outputs.push(port),
+                Causality::None => {}
             }
         }
         if outputs.is_empty() {
@@ -253,15 +349,21 @@ impl<'a> Flattener<'a> {
         for (name, st) in &self.functions {
             let mut map = vec![usize::MAX; self.meta.len()];
             let mut vars = Vec::new();
-            let order: Vec<VarId> = st
+            let ports: Vec<VarId> = st
                 .inputs
                 .iter()
-                .map(|x| x.1)
-                .chain(st.outputs.iter().map(|x| x.1))
-                .chain((0..self.meta.len()).filter(|v| {
-                    self.meta[*v].owner == st.inst
-                        && !st.inputs.iter().chain(&st.outputs).any(|x| x.1 == *v)
-                }))
+                .chain(&st.outputs)
+                .flat_map(|p| p.vars.iter().copied())
+                .collect();
+            let n_in: usize = st.inputs.iter().map(|p| p.vars.len()).sum();
+            let n_out: usize = st.outputs.iter().map(|p| p.vars.len()).sum();
+            let order: Vec<VarId> = ports
+                .iter()
+                .copied()
+                .chain(
+                    (0..self.meta.len())
+                        .filter(|v| self.meta[*v].owner == st.inst && !ports.contains(v)),
+                )
                 .collect();
             for v in order {
                 if map[v] == usize::MAX {
@@ -290,8 +392,8 @@ impl<'a> Flattener<'a> {
                 flat::Function {
                     name: name.clone(),
                     variables,
-                    inputs: (0..st.inputs.len()).collect(),
-                    outputs: (st.inputs.len()..st.inputs.len() + st.outputs.len()).collect(),
+                    inputs: (0..n_in).collect(),
+                    outputs: (n_in..n_in + n_out).collect(),
                     body,
                     span: st.span,
                 },
@@ -302,5 +404,61 @@ impl<'a> Flattener<'a> {
 
     fn function_var(&self, v: VarId) -> flat::Variable {
         self.model.variables[v].clone()
+    }
+}
+
+/// The sizes of a call's arguments: they select the function's instance.
+pub(crate) struct Sizes {
+    positional: Vec<Vec<usize>>,
+    named: Vec<(String, Vec<usize>)>,
+}
+
+impl Sizes {
+    /// The function's name, with the argument sizes when any argument is an array
+    /// (`Modelica.Math.Vectors.norm[3]`... written `norm_3`), so each size has its own.
+    fn key(&self, full: &str) -> String {
+        let mut parts: Vec<String> = Vec::new();
+        let show = |d: &Vec<usize>| {
+            d.iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join("x")
+        };
+        for d in &self.positional {
+            parts.push(if d.is_empty() { "s".into() } else { show(d) });
+        }
+        for (n, d) in &self.named {
+            if !d.is_empty() {
+                parts.push(format!("{n}{}", show(d)));
+            }
+        }
+        if self.positional.iter().all(Vec::is_empty) && self.named.iter().all(|(_, d)| d.is_empty())
+        {
+            return full.to_string();
+        }
+        format!("{full}_{}", parts.join("_"))
+    }
+}
+
+/// The scalar variables of a variable or an array of variables (row-major), with sizes.
+fn scalar_vars(node: &Node) -> Option<(Vec<usize>, Vec<VarId>)> {
+    match node {
+        Node::Var(v) => Some((vec![], vec![*v])),
+        Node::Array(dims, items) => {
+            let mut vars = Vec::new();
+            let mut inner: Option<Vec<usize>> = None;
+            for it in items.iter() {
+                let (d, vs) = scalar_vars(it)?;
+                if inner.as_ref().is_some_and(|i| *i != d) {
+                    return None;
+                }
+                inner = Some(d);
+                vars.extend(vs);
+            }
+            let mut all = dims.clone();
+            all.extend(inner.unwrap_or_default());
+            Some((all, vars))
+        }
+        Node::Inst(_) => None,
     }
 }

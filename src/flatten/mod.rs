@@ -161,6 +161,8 @@ pub(crate) struct Flattener<'a> {
     packages: HashMap<ClassId, InstanceId>,
     pub connects: Vec<connect::ConnectStmt>,
     pub functions: function::Functions,
+    /// Sizes of function inputs declared `[:]`, from the call's arguments.
+    pub argument_sizes: HashMap<(InstanceId, String), Vec<usize>>,
     depth: usize,
     /// Variables of components whose instantiation failed (no follow-on E211).
     failed_vars: std::collections::HashSet<VarId>,
@@ -192,6 +194,7 @@ pub fn flatten(
         packages: HashMap::new(),
         connects: Vec::new(),
         functions: Default::default(),
+        argument_sizes: HashMap::new(),
         depth: 0,
         failed_vars: Default::default(),
         in_initial_algorithm: false,
@@ -874,8 +877,15 @@ impl<'a> Flattener<'a> {
         };
         let ty = self.resolve_type(type_scope, &comp.type_spec)?;
         let mut dims = Vec::new();
+        let given = self
+            .argument_sizes
+            .get(&(inst, comp.name.name.clone()))
+            .cloned();
         for (position, d) in comp.dims.iter().enumerate() {
-            dims.push(self.eval_dim(d, position, scope, &decl.modifier)?);
+            match (d, given.as_ref().and_then(|g| g.get(position))) {
+                (ast::Subscript::Colon(_), Some(n)) => dims.push(*n),
+                _ => dims.push(self.eval_dim(d, position, scope, &decl.modifier)?),
+            }
         }
         dims.extend(ty.dims.iter().copied());
         let m = modifier::merge(&decl.modifier, &ty.modifier, &comp.name.name)?;
