@@ -162,8 +162,8 @@ pub enum Section {
         statements: Vec<Statement>,
         span: Span,
     },
-    /// `external "C" ...;` function bodies — kept to report as unsupported.
-    External { span: Span },
+    /// `external "C" y = f(u, n);`: the body of a function implemented outside Modelica.
+    External(Box<External>),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -172,6 +172,19 @@ pub enum Element {
     Import(Import),
     Class(Box<ClassDef>),
     Component(Component),
+}
+
+/// An external function clause: its language and the foreign call, if written out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct External {
+    /// `"C"`, `"builtin"`, `"FORTRAN 77"` (`None`: C, the default).
+    pub language: Option<String>,
+    /// The foreign function's name (`None`: the Modelica function's own name).
+    pub function: Option<Ident>,
+    /// The variable the foreign function's result is stored in (`y` in `y = f(u)`).
+    pub output: Option<ComponentRef>,
+    pub args: Vec<Expr>,
+    pub span: Span,
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -106,3 +106,76 @@ fn functions_with_unsized_array_inputs_and_outputs_compute_their_closed_forms() 
         check(name, max_err(&r.time, &r.col(name), exact), 1e-12);
     }
 }
+
+/// Record bindings: `R(...)` binds fields by position and name, `r = other` field by field.
+#[test]
+fn records_bound_by_constructors_and_by_other_records_take_each_field() {
+    let r = simulate("tests/sim/RecordBindings.mo", Run::default());
+    // d2 = d1 = (10, 2, 30); d3 = (t, 2t, 3).
+    check(
+        "s",
+        max_err(&r.time, &r.col("s"), |t| 42.0 + 3.0 * t + 3.0),
+        1e-12,
+    );
+    check("d3.b", max_err(&r.time, &r.col("d3.b"), |t| 2.0 * t), 1e-12);
+}
+
+/// Functions evaluated while flattening: a parameter's value and an array's size come from
+/// calls, an Integer input sizes the outputs, an algorithm assigns a tuple of outputs.
+#[test]
+fn functions_called_in_parameters_and_sizes_are_evaluated_before_the_run() {
+    let r = simulate("tests/sim/FlattenTimeFunctions.mo", Run::default());
+    // n = 4 (1, 3, 6, 10 below 12), t = triangular numbers, x[i] = exp(-t[i] time).
+    let cases: [Case; 11] = [
+        ("x[1]", |t| (-t).exp()),
+        ("x[2]", |t| (-3.0 * t).exp()),
+        ("x[3]", |t| (-6.0 * t).exp()),
+        ("x[4]", |t| (-10.0 * t).exp()),
+        ("q[1,1]", |_| 1.0),
+        ("q[1,2]", |_| 2.0),
+        ("q[2,1]", |_| 2.0),
+        ("q[2,2]", |_| 4.0),
+        ("s", |_| 10.0),
+        ("y[2]", |_| 3.0),
+        ("y[3]", |_| 6.0),
+    ];
+    for (name, exact) in cases {
+        // The states at the solver's tolerance (1e-6 relative by default).
+        check(name, max_err(&r.time, &r.col(name), exact), 1e-5);
+    }
+}
+
+/// A closed form that captures other closed forms.
+type Exact = Box<dyn Fn(f64) -> f64>;
+
+/// Algorithm sections in a model: statements in order, `if` branches as if-expressions,
+/// a `for` loop, a `when` statement counting samples, an assert guarded by its branch.
+#[test]
+fn model_algorithms_compute_their_assignments_in_statement_order() {
+    let r = simulate("tests/sim/ModelAlgorithms.mo", Run::default());
+    let x = |t: f64| (-t).exp();
+    let b = move |t: f64| 2.0 * x(t) + 0.5;
+    let cases: [(&str, Exact); 5] = [
+        ("a", Box::new(move |t| 2.0 * x(t))),
+        ("b", Box::new(b)),
+        ("c", Box::new(move |t| if t > 0.5 { -b(t) } else { b(t) })),
+        ("total", Box::new(move |t| 10.0 * 2.0 * x(t))),
+        // Ticks at 0.25, 0.5, 0.75, 1.0; held = 10 ticks.
+        (
+            "held",
+            Box::new(|t| 10.0 * ((t / 0.25 + 1e-9).floor()).min(4.0)),
+        ),
+    ];
+    for (name, exact) in cases {
+        let col = r.col(name);
+        let err = r
+            .time
+            .iter()
+            .zip(&col)
+            .filter(|(t, _)| [0.25, 0.5, 0.75, 1.0].iter().all(|e| (*t - e).abs() > 1e-3))
+            .map(|(t, y)| (y - exact(*t)).abs())
+            .fold(0.0, f64::max);
+        // Tolerance 1e-9 in the annotation: x to about 1e-8, total = 20 x.
+        check(name, err, 1e-6);
+    }
+}

@@ -53,6 +53,9 @@ impl<'a> Flattener<'a> {
                 }));
             }
         }
+        if let Some((name, b)) = self.external_builtin(func, scope) {
+            return self.builtin_call(&name, b, args, scope, iters, span);
+        }
         let call = self.user_call(func, args, scope, iters, span)?;
         call.output(0).ok_or_else(|| {
             Diagnostic::new(
@@ -61,6 +64,73 @@ impl<'a> Flattener<'a> {
             )
             .at(span)
         })
+    }
+
+    /// The external clause of the function `func` names, if it is one.
+    pub(crate) fn external_clause(
+        &mut self,
+        func: &ast::ComponentRef,
+        scope: Scope,
+    ) -> Option<ast::External> {
+        let name = ast::Name {
+            global: func.global,
+            parts: func.parts.iter().map(|p| p.ident.clone()).collect(),
+            span: func.span,
+        };
+        let class = self.lookup_class_scoped(scope, &name).ok()?;
+        let def = self.lib.get(class).def.clone();
+        let ast::ClassBody::Long(l) = &def.body else {
+            return None;
+        };
+        l.sections.iter().find_map(|s| match s {
+            ast::Section::External(e) => {
+                let mut e = (**e).clone();
+                if e.function.is_none() {
+                    e.function = Some(def.name.clone());
+                }
+                Some(e)
+            }
+            _ => None,
+        })
+    }
+
+    /// A function declared `external "builtin"` (`Modelica.Math.sin`) that is one of the
+    /// built-in mathematical functions: (its name, the built-in).
+    fn external_builtin(
+        &mut self,
+        func: &ast::ComponentRef,
+        scope: Scope,
+    ) -> Option<(String, Builtin)> {
+        let ext = self.external_clause(func, scope)?;
+        if ext.language.as_deref() != Some("builtin") {
+            return None;
+        }
+        let name = ext.function?.name;
+        let b = builtin_for(&name)?;
+        matches!(
+            b,
+            Builtin::Sin
+                | Builtin::Cos
+                | Builtin::Tan
+                | Builtin::Asin
+                | Builtin::Acos
+                | Builtin::Atan
+                | Builtin::Atan2
+                | Builtin::Sinh
+                | Builtin::Cosh
+                | Builtin::Tanh
+                | Builtin::Exp
+                | Builtin::Log
+                | Builtin::Log10
+                | Builtin::Sqrt
+                | Builtin::Abs
+                | Builtin::Sign
+                | Builtin::Floor
+                | Builtin::Ceil
+                | Builtin::Min
+                | Builtin::Max
+        )
+        .then_some((name, b))
     }
 
     /// Translate positional arguments (no named ones), checking their count.

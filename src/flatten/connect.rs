@@ -126,14 +126,28 @@ impl<'a> Flattener<'a> {
         scope: Scope,
         iters: &Iters,
     ) -> Result<Option<Node>, Diagnostic> {
-        if let Some(inst) = scope.instance {
-            // A disabled conditional component anywhere on the path drops the connection.
-            if matches!(
-                self.instances[inst].slots.get(&r.parts[0].ident.name),
-                Some(super::Slot::Disabled)
-            ) {
-                return Ok(None);
+        // A disabled conditional component anywhere on the path (`force.support` with
+        // `useSupport = false`) drops the connection.
+        let mut inst = scope.instance;
+        for part in &r.parts {
+            let Some(id) = inst else { break };
+            if !self.instances[id].slots.contains_key(&part.ident.name) {
+                break;
             }
+            let Some(mut node) = self.ensure_slot(id, &part.ident.name)? else {
+                return Ok(None);
+            };
+            // Elements of an array of components have the same conditional members.
+            while let Node::Array(_, items) = &node {
+                match items.first() {
+                    Some(first) => node = first.clone(),
+                    None => break,
+                }
+            }
+            inst = match node {
+                Node::Inst(i) => Some(i),
+                _ => None,
+            };
         }
         let node = self.resolve_node(r, scope, iters)?;
         if !self.is_connector_node(&node) {

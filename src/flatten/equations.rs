@@ -291,6 +291,133 @@ impl<'a> Flattener<'a> {
         Ok(())
     }
 
+    /// A function called as a statement: the MSL's error reporting (`ModelicaError`, as
+    /// `Modelica.Utilities.Streams.error`) stops the run with its message; printing
+    /// (`ModelicaInternal_print`) has no effect on results and is dropped.
+    fn function_statement(
+        &mut self,
+        func: &ast::ComponentRef,
+        args: &ast::FunctionArgs,
+        scope: Scope,
+        iters: &Iters,
+        span: Span,
+        out: &mut Vec<flat::Statement>,
+    ) -> Result<(), Diagnostic> {
+        let external = self.external_clause(func, scope);
+        let c_name = external
+            .as_ref()
+            .and_then(|e| e.function.as_ref())
+            .map(|f| f.name.as_str());
+        match c_name {
+            Some("ModelicaError") => {
+                let Some(message) = args
+                    .positional
+                    .first()
+                    .or(args.named.first().map(|n| &n.value))
+                else {
+                    return Err(Diagnostic::new(
+                        Code::BadArguments,
+                        "the error function needs its message",
+                    )
+                    .at(span));
+                };
+                let m = self.translate(message, scope, iters)?;
+                let message = self.expect_scalar(&m, "the message", span)?;
+                out.push(flat::Statement::Assert {
+                    condition: Expr::Bool(false),
+                    message,
+                    warning: false,
+                    origin: self.origin(span, scope),
+                });
+                Ok(())
+            }
+            Some("ModelicaInternal_print") => Ok(()),
+            _ => Err(unsupported(
+                &format!("calling the function `{}` as a statement", call_name(func)),
+                span,
+            )
+            .with_help("use the function's outputs in an assignment (`y := f(x);`)")),
+        }
+    }
+
+    /// `(a, b) := f(x)`: each target takes its output of the call. The outputs are read
+    /// from calls evaluated one after another, so a target may not be an argument too.
+    fn tuple_assignment(
+        &mut self,
+        targets: &[Option<ast::Expr>],
+        value: &ast::Expr,
+        scope: Scope,
+        iters: &Iters,
+        span: Span,
+        out: &mut Vec<flat::Statement>,
+    ) -> Result<(), Diagnostic> {
+        let ExprKind::Call { func, args } = &value.kind else {
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                "a parenthesised list on the left of `:=` needs a function call on the right",
+            )
+            .at(span));
+        };
+        let call = self.user_call(func, args, scope, iters, value.span)?;
+        let n_out = call.outputs.len();
+        if targets.len() > n_out {
+            return Err(Diagnostic::new(
+                Code::BadArguments,
+                format!(
+                    "the function has {n_out} output(s) but {} targets are given",
+                    targets.len()
+                ),
+            )
+            .at(span));
+        }
+        let mut read = std::collections::HashSet::new();
+        for a in &call.args {
+            a.visit_vars(&mut |v, _| {
+                read.insert(v);
+            });
+        }
+        for (k, t) in targets.iter().enumerate() {
+            let Some(t) = t else { continue };
+            let l = self.translate(t, scope, iters)?;
+            let Some(r) = call.output(k) else { continue };
+            if l.dims() != r.dims() {
+                return Err(Diagnostic::new(
+                    Code::TypeMismatch,
+                    format!(
+                        "output {} of the function has sizes {}, but its target has {}",
+                        k + 1,
+                        super::expr::show_dims(&r.dims()),
+                        super::expr::show_dims(&l.dims())
+                    ),
+                )
+                .at(t.span));
+            }
+            for (lhs, rhs) in l.into_elements().into_iter().zip(r.into_elements()) {
+                let Expr::Var(var) = lhs else {
+                    return Err(Diagnostic::new(
+                        Code::InvalidUse,
+                        "each target of `:=` must be a variable",
+                    )
+                    .at(t.span));
+                };
+                if read.contains(&var) {
+                    return Err(unsupported(
+                        "a multiple-output assignment whose target is also an argument of the call",
+                        t.span,
+                    )
+                    .with_help("assign the outputs to new variables first"));
+                }
+                self.check_assign_type(var, &rhs, span)?;
+                out.push(flat::Statement::Assign {
+                    var,
+                    value: rhs,
+                    origin: self.origin(span, scope),
+                });
+            }
+        }
+        Ok(())
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn if_equation(
         &mut self,
@@ -569,11 +696,8 @@ impl<'a> Flattener<'a> {
         let span = s.span;
         match &s.kind {
             StatementKind::Assign { target, value } => {
-                if let ExprKind::Tuple(_) = &target.kind {
-                    return Err(unsupported(
-                        "multiple-output assignments in algorithms",
-                        span,
-                    ));
+                if let ExprKind::Tuple(targets) = &target.kind {
+                    return self.tuple_assignment(targets, value, scope, iters, span, out);
                 }
                 for (var, b) in self.assignments(
                     target,
@@ -647,7 +771,7 @@ impl<'a> Flattener<'a> {
                             origin: self.origin(span, scope),
                         });
                     }
-                    _ => return Err(unsupported("calling a function as a statement", span)),
+                    _ => return self.function_statement(func, args, scope, iters, span, out),
                 }
             }
             StatementKind::If {
@@ -655,19 +779,42 @@ impl<'a> Flattener<'a> {
                 otherwise,
             } => {
                 let mut br = Vec::new();
+                let mut taken = None;
                 for (c, body) in branches {
                     let cv = self.translate(c, scope, iters)?;
                     let cond = self.expect_scalar(&cv, "an `if` condition", c.span)?;
+                    // In a function, a condition on constants and on inputs the instance was
+                    // made for (`order == 4`) is decided here: the other branches may index
+                    // arrays that this instance sizes smaller.
+                    if in_function {
+                        match self.eval_flat(&cond) {
+                            Ok(Value::Bool(false)) => continue,
+                            Ok(Value::Bool(true)) => {
+                                taken = Some(body);
+                                break;
+                            }
+                            _ => {}
+                        }
+                    }
                     br.push((
                         cond,
                         self.translate_statements(body, scope, iters, in_function)?,
                     ));
                 }
-                let other = self.translate_statements(otherwise, scope, iters, in_function)?;
-                out.push(flat::Statement::If {
-                    branches: br,
-                    otherwise: other,
-                });
+                let other = self.translate_statements(
+                    taken.map_or(otherwise.as_slice(), |b| b.as_slice()),
+                    scope,
+                    iters,
+                    in_function,
+                )?;
+                if br.is_empty() {
+                    out.extend(other);
+                } else {
+                    out.push(flat::Statement::If {
+                        branches: br,
+                        otherwise: other,
+                    });
+                }
             }
             StatementKind::For { indices, body } => {
                 self.for_each_iteration(indices, scope, iters, span, &mut |f, it| {

@@ -113,13 +113,41 @@ impl<'a> Flattener<'a> {
                 na.value.span,
             ));
         }
-        let sizes = Sizes {
+        let mut sizes = Sizes {
             positional: positional.iter().map(|(v, _)| v.dims()).collect(),
             named: named
                 .iter()
                 .map(|(n, v, _)| (n.name.clone(), v.dims()))
                 .collect(),
+            values: Vec::new(),
         };
+        // Inputs that size the function's arrays (`output Real y[n]`) must be known here:
+        // the function is instantiated once per value, as it is per size.
+        let (input_order, sizing) = sizing_inputs(&def);
+        let given_args = positional
+            .iter()
+            .enumerate()
+            .filter_map(|(k, (v, at))| input_order.get(k).map(|n| (n.clone(), v, *at)))
+            .chain(named.iter().map(|(n, v, at)| (n.name.clone(), v, *at)));
+        let mut values = Vec::new();
+        for (input, v, at) in given_args {
+            if !sizing.contains(&input) {
+                continue;
+            }
+            let Some(e) = v.clone().scalar() else {
+                continue;
+            };
+            let value = self.eval_flat(&e).map_err(|err| {
+                let mut d = self.eval_error(err, at);
+                d.message = format!(
+                    "input `{input}` of `{full}` sizes arrays of the function, so it must be known before simulation: {}",
+                    d.message
+                );
+                d
+            })?;
+            values.push((input, value));
+        }
+        sizes.values = values;
         let key = sizes.key(&full);
         self.declare_function(&key, class, &sizes)?;
         let Some(state) = self.functions.get(&key) else {
@@ -243,6 +271,7 @@ impl<'a> Flattener<'a> {
             },
         );
         let r = self.prepare_function(key, class, inst, span, sizes);
+        self.functions_prepared += 1;
         if r.is_err() {
             if let Some(st) = self.functions.get_mut(key) {
                 st.failed = true;
@@ -261,16 +290,38 @@ impl<'a> Flattener<'a> {
         span: Span,
         sizes: &Sizes,
     ) -> Result<(), Diagnostic> {
+        let def = self.lib.get(class).def.clone();
+        if let ast::ClassBody::Long(l) = &def.body {
+            for sec in &l.sections {
+                if let ast::Section::External(ext) = sec {
+                    let c_name = ext
+                        .function
+                        .as_ref()
+                        .map_or(def.name.name.as_str(), |f| f.name.as_str());
+                    let language = ext.language.as_deref().unwrap_or("C");
+                    return Err(super::unsupported(
+                        &format!(
+                            "external functions (`{full}` calls the {language} function `{c_name}`; oleo runs no foreign code)"
+                        ),
+                        ext.span,
+                    )
+                    .with_help("write the function's algorithm in Modelica"));
+                }
+            }
+        }
         self.fill_instance(inst, class, &super::Mod::default())?;
-        let input_names: Vec<String> = self.instances[inst]
+        let declared: Vec<(String, Causality)> = self.instances[inst]
             .slots
             .iter()
             .filter_map(|(n, s)| match s {
-                Slot::Pending(d) if d.comp.type_prefixes.causality == Causality::Input => {
-                    Some(n.clone())
-                }
+                Slot::Pending(d) => Some((n.clone(), d.comp.type_prefixes.causality)),
                 _ => None,
             })
+            .collect();
+        let input_names: Vec<String> = declared
+            .iter()
+            .filter(|(_, c)| *c == Causality::Input)
+            .map(|(n, _)| n.clone())
             .collect();
         for (k, dims) in sizes.positional.iter().enumerate() {
             if let Some(n) = input_names.get(k) {
@@ -279,6 +330,24 @@ impl<'a> Flattener<'a> {
         }
         for (n, dims) in &sizes.named {
             self.argument_sizes.insert((inst, n.clone()), dims.clone());
+        }
+        for (n, value) in &sizes.values {
+            if let Some(Node::Var(v)) = self.ensure_slot(inst, n)? {
+                self.model.variables[v].value = Some(value.clone());
+            }
+        }
+        // A sizing input left to its default takes the default's value.
+        for n in sizing_inputs(&def).1 {
+            if sizes.values.iter().any(|(g, _)| *g == n) {
+                continue;
+            }
+            if let Some(Node::Var(v)) = self.ensure_slot(inst, &n)? {
+                if let Some(b) = self.model.variables[v].binding.clone() {
+                    if let Ok(value) = self.eval_flat(&b) {
+                        self.model.variables[v].value = Some(value);
+                    }
+                }
+            }
         }
         let names: Vec<String> = self.instances[inst].slots.keys().cloned().collect();
         let mut inputs = Vec::new();
@@ -290,15 +359,20 @@ impl<'a> Flattener<'a> {
             let Some((dims, vars)) = scalar_vars(&node) else {
                 continue;
             };
-            let Some(&first) = vars.first() else {
-                continue;
+            // The declared causality (an empty array has no variable to ask).
+            let causality = match declared.iter().find(|(d, _)| *d == n) {
+                Some((_, c)) => *c,
+                None => match vars.first() {
+                    Some(&first) => self.model.variables[first].causality,
+                    None => Causality::None,
+                },
             };
             let port = Port {
                 name: n,
                 dims,
                 vars,
             };
-            match self.model.variables[first].causality {
+            match causality {
                 Causality::Input => inputs.push(port),
                 Causality::Output => outputs.push(port),
                 Causality::None => {}
@@ -341,6 +415,17 @@ impl<'a> Flattener<'a> {
             st.body = body;
         }
         Ok(())
+    }
+
+    /// The type of scalar output `output` of the function instance `key`.
+    pub(crate) fn function_output_type(
+        &self,
+        key: &str,
+        output: usize,
+    ) -> Option<flat::ScalarType> {
+        let st = self.functions.get(key)?;
+        let v = st.outputs.iter().flat_map(|p| p.vars.iter()).nth(output)?;
+        Some(self.model.variables.get(*v)?.ty)
     }
 
     /// Give each function its own local variable table.
@@ -411,6 +496,8 @@ impl<'a> Flattener<'a> {
 pub(crate) struct Sizes {
     positional: Vec<Vec<usize>>,
     named: Vec<(String, Vec<usize>)>,
+    /// Values of the scalar inputs that size arrays of the function.
+    values: Vec<(String, Value)>,
 }
 
 impl Sizes {
@@ -432,7 +519,17 @@ impl Sizes {
                 parts.push(format!("{n}{}", show(d)));
             }
         }
-        if self.positional.iter().all(Vec::is_empty) && self.named.iter().all(|(_, d)| d.is_empty())
+        for (n, v) in &self.values {
+            let shown: String = v
+                .to_string()
+                .chars()
+                .map(|c| if c.is_ascii_alphanumeric() { c } else { 'm' })
+                .collect();
+            parts.push(format!("{n}{shown}"));
+        }
+        if self.values.is_empty()
+            && self.positional.iter().all(Vec::is_empty)
+            && self.named.iter().all(|(_, d)| d.is_empty())
         {
             return full.to_string();
         }
@@ -460,5 +557,86 @@ fn scalar_vars(node: &Node) -> Option<(Vec<usize>, Vec<VarId>)> {
             Some((all, vars))
         }
         Node::Inst(_) => None,
+    }
+}
+
+/// The function's inputs in declaration order, and its scalar inputs that appear in an array
+/// dimension of one of its declarations (`input Integer n; output Real y[n];`).
+fn sizing_inputs(def: &ast::ClassDef) -> (Vec<String>, Vec<String>) {
+    let mut inputs = Vec::new();
+    let mut scalar_inputs = Vec::new();
+    let mut in_dims = Vec::new();
+    if let ast::ClassBody::Long(l) = &def.body {
+        for sec in &l.sections {
+            let ast::Section::Elements { elements, .. } = sec else {
+                continue;
+            };
+            for el in elements {
+                let ast::Element::Component(c) = el else {
+                    continue;
+                };
+                if c.type_prefixes.causality == Causality::Input {
+                    inputs.push(c.name.name.clone());
+                    if c.dims.is_empty() && c.type_spec.dims.is_empty() {
+                        scalar_inputs.push(c.name.name.clone());
+                    }
+                }
+                for sub in c.dims.iter().chain(&c.type_spec.dims) {
+                    if let ast::Subscript::Expr(e) = sub {
+                        referenced_names(e, &mut in_dims);
+                    }
+                }
+            }
+        }
+    }
+    let sizing = scalar_inputs
+        .iter()
+        .filter(|n| in_dims.contains(n))
+        .cloned()
+        .collect();
+    (inputs, sizing)
+}
+
+/// First identifiers of the component references in `e` (`n` in `2*n + size(x, 1)`).
+fn referenced_names(e: &ast::Expr, out: &mut Vec<String>) {
+    use ast::ExprKind as K;
+    match &e.kind {
+        K::Ref(r) => {
+            if let Some(p) = r.parts.first() {
+                out.push(p.ident.name.clone());
+            }
+        }
+        K::Call { args, .. } => {
+            for a in &args.positional {
+                referenced_names(a, out);
+            }
+            for a in &args.named {
+                referenced_names(&a.value, out);
+            }
+        }
+        K::Binary { lhs, rhs, .. } => {
+            referenced_names(lhs, out);
+            referenced_names(rhs, out);
+        }
+        K::Unary { operand, .. } => referenced_names(operand, out),
+        K::If {
+            branches,
+            otherwise,
+        } => {
+            for (c, v) in branches {
+                referenced_names(c, out);
+                referenced_names(v, out);
+            }
+            referenced_names(otherwise, out);
+        }
+        K::Range { start, step, stop } => {
+            referenced_names(start, out);
+            if let Some(s) = step {
+                referenced_names(s, out);
+            }
+            referenced_names(stop, out);
+        }
+        K::Array(items) => items.iter().for_each(|i| referenced_names(i, out)),
+        _ => {}
     }
 }

@@ -163,6 +163,11 @@ pub(crate) struct Flattener<'a> {
     pub functions: function::Functions,
     /// Sizes of function inputs declared `[:]`, from the call's arguments.
     pub argument_sizes: HashMap<(InstanceId, String), Vec<usize>>,
+    /// The function interpreter for values needed while flattening, with the generation
+    /// (`functions_prepared`) it was built at.
+    interpreter: Option<(usize, Rc<crate::solve::functions::Interpreter>)>,
+    /// Functions whose preparation has finished (the interpreter's generation).
+    pub functions_prepared: usize,
     depth: usize,
     /// Variables of components whose instantiation failed (no follow-on E211).
     failed_vars: std::collections::HashSet<VarId>,
@@ -195,6 +200,8 @@ pub fn flatten(
         connects: Vec::new(),
         functions: Default::default(),
         argument_sizes: HashMap::new(),
+        interpreter: None,
+        functions_prepared: 0,
         depth: 0,
         failed_vars: Default::default(),
         in_initial_algorithm: false,
@@ -448,9 +455,15 @@ impl<'a> Flattener<'a> {
                 return Err(unsupported("class extension `model extends X`", name.span));
             }
             for s in &l.sections {
-                if let ast::Section::External { span } = s {
-                    stack.pop();
-                    return Err(unsupported("external functions", *span));
+                if let ast::Section::External(ext) = s {
+                    if !matches!(def.kind, ClassKind::Function) {
+                        stack.pop();
+                        return Err(Diagnostic::new(
+                            Code::InvalidUse,
+                            "only a function can have an `external` clause",
+                        )
+                        .at(ext.span));
+                    }
                 }
             }
         }
@@ -700,6 +713,110 @@ impl<'a> Flattener<'a> {
         };
         self.instances[inst].classes.insert(name.clone(), id);
         Ok(())
+    }
+
+    /// Split a record's binding over its fields: `r = other` binds `r.f = other.f`, a
+    /// record constructor `r = R(1, b = 2)` binds the fields in declaration order and by
+    /// name (fields it leaves out keep their declarations' values).
+    fn bind_record_fields(&mut self, id: InstanceId, b: &Binding) -> Result<(), Diagnostic> {
+        let fields: Vec<String> = self.instances[id]
+            .slots
+            .iter()
+            .filter_map(|(n, s)| match s {
+                Slot::Pending(d)
+                    if !d.protected
+                        && d.comp.type_prefixes.variability != Variability::Constant =>
+                {
+                    Some(n.clone())
+                }
+                _ => None,
+            })
+            .collect();
+        let mut values: Vec<(String, ast::Expr)> = Vec::new();
+        match &b.expr.kind {
+            ast::ExprKind::Ref(r) => {
+                for f in &fields {
+                    let mut fr = r.clone();
+                    fr.parts.push(ast::RefPart {
+                        ident: ast::Ident {
+                            name: f.clone(),
+                            span: r.span,
+                        },
+                        subscripts: Vec::new(),
+                    });
+                    values.push((
+                        f.clone(),
+                        ast::Expr {
+                            kind: ast::ExprKind::Ref(fr),
+                            span: b.expr.span,
+                        },
+                    ));
+                }
+            }
+            ast::ExprKind::Call { func, args } if self.is_record_constructor(func, b.scope) => {
+                if args.positional.len() > fields.len() {
+                    return Err(Diagnostic::new(
+                        Code::BadArguments,
+                        format!(
+                            "the record has {} fields, but {} values are given",
+                            fields.len(),
+                            args.positional.len()
+                        ),
+                    )
+                    .at(b.expr.span));
+                }
+                for (f, a) in fields.iter().zip(&args.positional) {
+                    values.push((f.clone(), a.clone()));
+                }
+                for na in &args.named {
+                    if !fields.contains(&na.name.name) {
+                        return Err(Diagnostic::new(
+                            Code::BadArguments,
+                            format!("the record has no field `{}`", na.name.name),
+                        )
+                        .with_help(format!("its fields are {}", fields.join(", ")))
+                        .at(na.name.span));
+                    }
+                    values.push((na.name.name.clone(), na.value.clone()));
+                }
+            }
+            _ => {
+                return Err(unsupported(
+                    "a record binding other than another record or a record constructor",
+                    b.expr.span,
+                ))
+            }
+        }
+        for (f, e) in values {
+            let given = Mod {
+                binding: Some(Binding {
+                    expr: e,
+                    scope: b.scope,
+                    index: b.index.clone(),
+                }),
+                span: Some(b.expr.span),
+                ..Mod::default()
+            };
+            if let Some(Slot::Pending(d)) = self.instances[id].slots.get(&f).cloned() {
+                let mut nd = d.as_ref().clone();
+                nd.modifier = modifier::merge(&given, &nd.modifier, &f)?;
+                if let Some(s) = self.instances[id].slots.get_mut(&f) {
+                    *s = Slot::Pending(Rc::new(nd));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn is_record_constructor(&mut self, func: &ast::ComponentRef, scope: Scope) -> bool {
+        let names: Vec<String> = func.parts.iter().map(|p| p.ident.name.clone()).collect();
+        match self.lookup_scoped(scope, func.global, &names) {
+            Ok(Found::Class(c)) => matches!(
+                self.lib.get(c).def.kind,
+                ClassKind::Record | ClassKind::OperatorRecord
+            ),
+            _ => false,
+        }
     }
 
     /// `outer T x`: the same element as the nearest enclosing instance's `inner T x`
@@ -978,12 +1095,26 @@ impl<'a> Flattener<'a> {
         dims: &[usize],
         m: &Mod,
     ) -> Result<Node, Diagnostic> {
-        // Bindings on structured components (record constructors) are not supported yet.
+        // A record bound as a whole (`r = other`, `r = R(a = 1)`) binds each field.
         if let Some(b) = &m.binding {
-            return Err(unsupported(
-                "a binding equation on a structured component (record constructors)",
-                b.expr.span,
-            ));
+            if kind != InstKind::Record {
+                return Err(Diagnostic::new(
+                    Code::InvalidUse,
+                    format!(
+                        "`{}` is a {} component and cannot have a binding equation",
+                        info.name,
+                        self.lib.get(class).def.kind.keyword()
+                    ),
+                )
+                .at(b.expr.span)
+                .with_help("bind its variables instead, e.g. `c(x = ...)`"));
+            }
+            if !dims.is_empty() {
+                return Err(unsupported(
+                    "a binding equation on an array of records",
+                    b.expr.span,
+                ));
+            }
         }
         let mut ids = Vec::new();
         let mut items = Vec::new();
@@ -1002,7 +1133,15 @@ impl<'a> Flattener<'a> {
             } else {
                 modifier::element_of(m, &idx)
             };
-            self.fill_instance(id, class, &em)?;
+            match em.binding.clone() {
+                Some(b) => {
+                    let mut fields = em.clone();
+                    fields.binding = None;
+                    self.fill_instance(id, class, &fields)?;
+                    self.bind_record_fields(id, &b)?;
+                }
+                None => self.fill_instance(id, class, &em)?,
+            }
             ids.push(id);
             items.push(Node::Inst(id));
         }
@@ -1037,13 +1176,11 @@ impl<'a> Flattener<'a> {
             connector: false,
             enumeration: None,
         };
-        let lex = Scope {
-            instance: None,
-            class: scope,
-        };
+        // Dimensions written on the declaration's type (`Integer[n] s`) are evaluated where
+        // the declaration is, as those after its name are (`n` may be a function input).
         for (position, d) in spec.dims.iter().enumerate() {
             info.dims
-                .push(self.eval_dim(d, position, lex, &Mod::default())?);
+                .push(self.eval_dim(d, position, type_scope, &Mod::default())?);
         }
         let mut name = spec.name.clone();
         let mut scope = scope;
@@ -1243,9 +1380,32 @@ impl<'a> Flattener<'a> {
             .map_err(|err| self.eval_error(err, e.span))
     }
 
-    /// Evaluate a flat expression using parameter values.
+    /// Evaluate a flat expression using parameter values; user functions it calls run in
+    /// the function interpreter.
     pub(crate) fn eval_flat(&mut self, e: &Expr) -> Result<Value, EvalError> {
-        eval::eval(e, &mut |v| self.param_value(v))
+        if !calls_user_function(e) {
+            return eval::eval(e, &mut |v| self.param_value(v));
+        }
+        let interpreter = self.function_interpreter();
+        eval::eval_calls(e, &mut |v| self.param_value(v), &|name, args, output| {
+            interpreter.call_named(name, args, output)
+        })
+    }
+
+    /// An interpreter over the functions prepared so far (rebuilt when one is added).
+    fn function_interpreter(&mut self) -> Rc<crate::solve::functions::Interpreter> {
+        let generation = self.functions_prepared;
+        if let Some((g, i)) = &self.interpreter {
+            if *g == generation {
+                return i.clone();
+            }
+        }
+        let functions = self.build_functions().into_values().collect();
+        let i = Rc::new(crate::solve::functions::Interpreter::for_functions(
+            functions,
+        ));
+        self.interpreter = Some((generation, i.clone()));
+        i
     }
 
     pub(crate) fn eval_error(&self, err: EvalError, span: Span) -> Diagnostic {
@@ -1773,7 +1933,9 @@ impl<'a> Flattener<'a> {
                 }
             }
             Expr::Call { name, .. } if name == "String" => ScalarType::String,
-            Expr::Call { .. } => ScalarType::Real,
+            Expr::Call { name, output, .. } => self
+                .function_output_type(name, *output)
+                .unwrap_or(ScalarType::Real),
         }
     }
 
@@ -2148,5 +2310,22 @@ pub(crate) fn remap_statement(s: &mut flat::Statement, map: &[usize]) {
         }
         S::Terminate { message, .. } => remap_expr(message, map),
         S::Break | S::Return => {}
+    }
+}
+
+/// Does `e` call a user function (so that evaluating it needs the interpreter)?
+fn calls_user_function(e: &Expr) -> bool {
+    match e {
+        Expr::Call { name, args, .. } => name != "String" || args.iter().any(calls_user_function),
+        Expr::Unary(_, a) => calls_user_function(a),
+        Expr::Binary(_, a, b) => calls_user_function(a) || calls_user_function(b),
+        Expr::If(branches, other) => {
+            branches
+                .iter()
+                .any(|(c, v)| calls_user_function(c) || calls_user_function(v))
+                || calls_user_function(other)
+        }
+        Expr::Builtin(_, args) => args.iter().any(calls_user_function),
+        _ => false,
     }
 }

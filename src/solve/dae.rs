@@ -354,7 +354,8 @@ impl Dae {
 
     fn build_model(flat: &FlatModel, at: Option<&[f64]>) -> Result<Dae, Vec<Diagnostic>> {
         let start = std::time::Instant::now();
-        let (expanded, sampled) = super::sample::expand_samples(flat);
+        let converted = super::initial_algorithm::as_equations(flat)?;
+        let (expanded, sampled) = super::sample::expand_samples(converted.as_ref().unwrap_or(flat));
         let expanded = super::inline::inline_functions(&expanded);
         let with_initial = super::initial_algorithm::as_initial_equations(&expanded)?;
         let (expanded, jump_args) =

@@ -33,6 +33,16 @@ impl Interpreter {
     /// function table (its indices are what tapes call).
     pub fn new(model: &FlatModel, graph_names: &[String]) -> Interpreter {
         let functions: Vec<Function> = model.functions.values().cloned().collect();
+        Interpreter::with_graph(functions, graph_names)
+    }
+
+    /// Interpreter for `functions`, called by name only (the flattener evaluates parameter
+    /// bindings and array sizes that call functions with it).
+    pub fn for_functions(functions: Vec<Function>) -> Interpreter {
+        Interpreter::with_graph(functions, &[])
+    }
+
+    fn with_graph(functions: Vec<Function>, graph_names: &[String]) -> Interpreter {
         let by_name: HashMap<String, usize> = functions
             .iter()
             .enumerate()

@@ -13,7 +13,10 @@
 use std::collections::HashMap;
 
 use crate::diagnostics::{Code, Diagnostic, Span};
-use crate::flat::{Algorithm, Builtin, Equation, Expr, FlatModel, Origin, Statement, VarId};
+use crate::flat::{
+    Algorithm, BinOp, Builtin, Equation, Expr, FlatModel, Origin, Statement, UnOp, VarId,
+    WhenAction,
+};
 
 /// The model with its initial algorithms turned into initial equations (after the
 /// model's own initial equations, in section order). Unchanged if it has none.
@@ -36,22 +39,181 @@ pub fn as_initial_equations(m: &FlatModel) -> Result<Option<FlatModel>, Vec<Diag
     }
 }
 
+/// The model with its (non-initial) algorithm sections turned into equations, executed
+/// symbolically in the same way: each variable assigned outside `when` becomes
+/// `v = its value after the last statement`; a top-level `when` statement becomes a `when`
+/// equation whose actions are the values its branch leaves; an `assert` becomes an assert
+/// equation guarded by the `if` branches around it. Unchanged if it has none.
+pub fn as_equations(m: &FlatModel) -> Result<Option<FlatModel>, Vec<Diagnostic>> {
+    if m.algorithms.is_empty() {
+        return Ok(None);
+    }
+    let mut out = m.clone();
+    let mut errors = Vec::new();
+    for alg in std::mem::take(&mut out.algorithms) {
+        match model_algorithm(&alg, m) {
+            Ok(eqs) => out.equations.extend(eqs),
+            Err(d) => errors.push(d),
+        }
+    }
+    if errors.is_empty() {
+        Ok(Some(out))
+    } else {
+        Err(errors)
+    }
+}
+
+/// The equations of one algorithm section of the model.
+fn model_algorithm(alg: &Algorithm, m: &FlatModel) -> Result<Vec<Equation>, Diagnostic> {
+    // Variables assigned in `when` statements hold their values between events; the
+    // others are computed continuously.
+    let mut at_events: Vec<VarId> = Vec::new();
+    for s in &alg.statements {
+        if let Statement::When { .. } = s {
+            s.assigned(&mut at_events);
+        }
+    }
+    let continuous: Vec<VarId> = alg
+        .outputs
+        .iter()
+        .copied()
+        .filter(|v| !at_events.contains(v))
+        .collect();
+    let mut run = Run::new(m, &continuous);
+    run.in_model = true;
+    let mut out = Vec::new();
+    for s in &alg.statements {
+        match s {
+            Statement::When { branches } => {
+                let mut arms = Vec::new();
+                for (c, body) in branches {
+                    let condition = run.substitute(c);
+                    let mut inner = Run::new(m, &[]);
+                    inner.in_model = true;
+                    inner.block(body, alg.origin.span)?;
+                    let mut assigned = Vec::new();
+                    body.iter().for_each(|b| b.assigned(&mut assigned));
+                    let mut actions: Vec<WhenAction> = assigned
+                        .iter()
+                        .filter_map(|v| {
+                            let value = inner.values.get(v)?.clone();
+                            let span = inner.spans.get(v).copied().unwrap_or(alg.origin.span);
+                            Some(WhenAction::Assign {
+                                var: *v,
+                                value,
+                                origin: Origin {
+                                    span,
+                                    context: alg.origin.context.clone(),
+                                },
+                            })
+                        })
+                        .collect();
+                    actions.extend(inner.actions);
+                    for a in inner.asserts {
+                        if let Equation::Assert {
+                            condition,
+                            message,
+                            origin,
+                            ..
+                        } = a
+                        {
+                            actions.push(WhenAction::Assert {
+                                condition,
+                                message,
+                                origin,
+                            });
+                        }
+                    }
+                    arms.push((condition, actions));
+                }
+                out.push(Equation::When {
+                    branches: arms,
+                    origin: alg.origin.clone(),
+                });
+            }
+            other => {
+                let mut assigned = Vec::new();
+                other.assigned(&mut assigned);
+                if let Some(v) = assigned.iter().find(|v| at_events.contains(v)) {
+                    return Err(Diagnostic::new(
+                        Code::Unsupported,
+                        format!(
+                            "not supported yet: `{}` is assigned both inside and outside `when` in one algorithm",
+                            m.variables[*v].name
+                        ),
+                    )
+                    .at(alg.origin.span)
+                    .with_help("assign it only inside the `when` statement, or split the algorithm"));
+                }
+                run.statement(other, alg.origin.span)?;
+            }
+        }
+    }
+    if !run.actions.is_empty() {
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            "`reinit` and `terminate` are only allowed inside `when`",
+        )
+        .at(alg.origin.span));
+    }
+    for v in &continuous {
+        if let Some(value) = run.values.get(v) {
+            let span = run.spans.get(v).copied().unwrap_or(alg.origin.span);
+            out.push(Equation::Equal {
+                lhs: Expr::Var(*v),
+                rhs: value.clone(),
+                origin: Origin {
+                    span,
+                    context: alg.origin.context.clone(),
+                },
+            });
+        }
+    }
+    out.extend(run.asserts);
+    Ok(out)
+}
+
 /// Symbolic state: the value each variable assigned so far holds, and where.
 struct Run<'a> {
     model: &'a FlatModel,
     outputs: &'a [VarId],
     values: HashMap<VarId, Expr>,
     spans: HashMap<VarId, Span>,
+    /// A model's algorithm (not an initial one): `assert` becomes an equation, `reinit`
+    /// and `terminate` inside `when` become actions.
+    in_model: bool,
+    /// The conditions of the `if` branches around the current statement.
+    guards: Vec<Expr>,
+    asserts: Vec<Equation>,
+    actions: Vec<WhenAction>,
+}
+
+impl<'a> Run<'a> {
+    fn new(model: &'a FlatModel, outputs: &'a [VarId]) -> Run<'a> {
+        Run {
+            model,
+            outputs,
+            values: HashMap::new(),
+            spans: HashMap::new(),
+            in_model: false,
+            guards: Vec::new(),
+            asserts: Vec::new(),
+            actions: Vec::new(),
+        }
+    }
+
+    /// The conjunction of the guards (`true` outside any `if`).
+    fn guard(&self) -> Option<Expr> {
+        self.guards
+            .iter()
+            .cloned()
+            .reduce(|a, b| Expr::binary(BinOp::And, a, b))
+    }
 }
 
 /// `v = value` for every variable `alg` assigns, in the order of their first assignment.
 fn final_values(alg: &Algorithm, m: &FlatModel) -> Result<Vec<Equation>, Diagnostic> {
-    let mut run = Run {
-        model: m,
-        outputs: &alg.outputs,
-        values: HashMap::new(),
-        spans: HashMap::new(),
-    };
+    let mut run = Run::new(m, &alg.outputs);
     run.block(&alg.statements, alg.origin.span)?;
     Ok(alg
         .outputs
@@ -95,9 +257,24 @@ impl Run<'_> {
                     branches.iter().map(|(c, _)| self.substitute(c)).collect();
                 let before = (self.values.clone(), self.spans.clone());
                 let mut outcomes = Vec::new();
-                for body in branches.iter().map(|(_, b)| b).chain([otherwise]) {
+                for (k, body) in branches
+                    .iter()
+                    .map(|(_, b)| b)
+                    .chain([otherwise])
+                    .enumerate()
+                {
                     (self.values, self.spans) = before.clone();
-                    self.block(body, section)?;
+                    // Branch k runs when its condition holds and no earlier one does.
+                    let mut guard: Vec<Expr> = conditions[..k]
+                        .iter()
+                        .map(|c| Expr::Unary(UnOp::Not, Box::new(c.clone())))
+                        .collect();
+                    guard.extend(conditions.get(k).cloned());
+                    let n = guard.len();
+                    self.guards.extend(guard);
+                    let r = self.block(body, section);
+                    self.guards.truncate(self.guards.len() - n);
+                    r?;
                     outcomes.push((self.values.clone(), self.spans.clone()));
                 }
                 (self.values, self.spans) = before;
@@ -119,7 +296,46 @@ impl Run<'_> {
                 }
                 Ok(())
             }
+            Statement::Assert {
+                condition,
+                message,
+                warning,
+                origin,
+            } if self.in_model => {
+                let mut condition = self.substitute(condition);
+                if let Some(g) = self.guard() {
+                    let not_g = Expr::Unary(UnOp::Not, Box::new(g));
+                    condition = Expr::binary(BinOp::Or, not_g, condition);
+                }
+                self.asserts.push(Equation::Assert {
+                    condition,
+                    message: self.substitute(message),
+                    warning: *warning,
+                    origin: origin.clone(),
+                });
+                Ok(())
+            }
+            Statement::Reinit { var, value, origin } if self.in_model && self.guards.is_empty() => {
+                self.actions.push(WhenAction::Reinit {
+                    var: *var,
+                    value: self.substitute(value),
+                    origin: origin.clone(),
+                });
+                Ok(())
+            }
+            Statement::Terminate { message, origin } if self.in_model && self.guards.is_empty() => {
+                self.actions.push(WhenAction::Terminate {
+                    message: self.substitute(message),
+                    origin: origin.clone(),
+                });
+                Ok(())
+            }
             other => {
+                let place = if self.in_model {
+                    "an algorithm section"
+                } else {
+                    "an initial algorithm"
+                };
                 let (what, span) = match other {
                     Statement::While { .. } => ("`while` loops", section),
                     Statement::When { .. } => ("`when` statements", section),
@@ -131,10 +347,14 @@ impl Run<'_> {
                 };
                 Err(Diagnostic::new(
                     Code::Unsupported,
-                    format!("not supported yet: {what} in an initial algorithm"),
+                    format!("not supported yet: {what} in {place}"),
                 )
                 .at(span)
-                .with_help("write the initial values with assignments and `if` statements, or as initial equations"))
+                .with_help(if self.in_model {
+                    "write the loop in a function and call it, or use equations"
+                } else {
+                    "write the initial values with assignments and `if` statements, or as initial equations"
+                }))
             }
         }
     }
@@ -190,7 +410,7 @@ impl Run<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::flat::{BinOp, ScalarType, Variable};
+    use crate::flat::{ScalarType, Variable};
 
     fn model(names: &[&str]) -> FlatModel {
         let mut m = FlatModel::default();

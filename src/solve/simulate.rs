@@ -473,21 +473,20 @@ impl Simulation {
         let mut ida =
             Ida::new(sys, t0, &y, &yp, &ida_opts).map_err(|e| vec![self.ida_failure(&e, t0)])?;
         // `sample(start, ...)` is due at its start: conditions true now fire at once.
-        let when_now = when_prev.clone();
-        let mut pending = false;
         let mut idx = 0;
         for clause in &self.dae.whens {
             for sampled in &clause.sampled {
                 if *sampled {
                     when_prev[idx] = false;
-                    pending |= when_now[idx];
                 }
                 idx += 1;
             }
         }
-        if pending {
-            self.handle_event(&mut ida, t0, &mut y, &mut yp, &mut when_prev, &[], stats)?;
-        }
+        // One event iteration at the start with `initial()` false, as after any event:
+        // discrete equations that read `initial()` (`startForward = ... or initial() and
+        // v > 0` in the MSL friction) take their values for the run before the first row,
+        // as Dymola records them. It returns at once when nothing changes.
+        self.handle_event(&mut ida, t0, &mut y, &mut yp, &mut when_prev, &[], stats)?;
         guard
             .check_y(&self.dae, t0, &y, &mut stats.warnings)
             .map_err(|d| vec![d])?;

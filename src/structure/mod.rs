@@ -127,20 +127,37 @@ pub fn split(m: &FlatModel, eliminated: &[bool]) -> Result<Split, Vec<Diagnostic
     })
 }
 
-/// `v = e` or `e = v` with v a discrete unknown not occurring in e.
+/// `v = e` or `e = v` with v a discrete unknown not occurring in e (other than as
+/// `pre(v)`, its value before the event: `mode = if ... pre(mode) ...` defines `mode`).
 fn defined_variable(lhs: &Expr, rhs: &Expr, _m: &FlatModel, discrete: &[VarId]) -> Option<VarId> {
     for (a, b) in [(lhs, rhs), (rhs, lhs)] {
         if let Expr::Var(v) = a {
-            if discrete.contains(v) {
-                let mut occurs = false;
-                b.visit_vars(&mut |x, _| occurs |= x == *v);
-                if !occurs {
-                    return Some(*v);
-                }
+            if discrete.contains(v) && !occurs_outside_pre(b, *v) {
+                return Some(*v);
             }
         }
     }
     None
+}
+
+/// Does `v` occur in `e` other than inside `pre(...)`?
+fn occurs_outside_pre(e: &Expr, v: VarId) -> bool {
+    match e {
+        Expr::Var(x) => *x == v,
+        Expr::Builtin(crate::flat::Builtin::Pre, _) => false,
+        Expr::Unary(_, a) => occurs_outside_pre(a, v),
+        Expr::Binary(_, a, b) => occurs_outside_pre(a, v) || occurs_outside_pre(b, v),
+        Expr::If(branches, other) => {
+            branches
+                .iter()
+                .any(|(c, x)| occurs_outside_pre(c, v) || occurs_outside_pre(x, v))
+                || occurs_outside_pre(other, v)
+        }
+        Expr::Builtin(_, args) | Expr::Call { args, .. } => {
+            args.iter().any(|a| occurs_outside_pre(a, v))
+        }
+        _ => false,
+    }
 }
 
 /// Structural incidence of the continuous equations: per equation, (unknown position,

@@ -5,7 +5,7 @@ use pest::iterators::Pair;
 use super::{Build, Builder};
 use crate::ast::{
     Annotation, Argument, Causality, ClassBody, ClassDef, ClassKind, Component, Constraining,
-    Element, ElementPrefixes, Enumeration, Extends, Ident, Import, ImportKind, LongClass,
+    Element, ElementPrefixes, Enumeration, Extends, External, Ident, Import, ImportKind, LongClass,
     Modification, Section, ShortClass, StoredDefinition, TypePrefixes, TypeSpec, Variability,
 };
 use crate::diagnostics::{Code, Diagnostic};
@@ -218,9 +218,9 @@ impl Builder {
                     }
                 }
                 Rule::section => self.section(c, &mut sections)?,
-                Rule::external_clause => sections.push(Section::External {
-                    span: self.span(&c),
-                }),
+                Rule::external_clause => {
+                    sections.push(Section::External(Box::new(self.external_clause(c)?)))
+                }
                 Rule::class_annotation => {
                     let a = self
                         .find(&c, Rule::annotation)
@@ -868,5 +868,38 @@ impl Builder {
             out.get_or_insert_with(String::new).push_str(&s);
         }
         out
+    }
+}
+
+impl Builder {
+    /// `external "C" y = f(u, n) annotation(...);`
+    fn external_clause(&mut self, p: P<'_>) -> Build<External> {
+        let span = self.span(&p);
+        let mut out = External {
+            language: None,
+            function: None,
+            output: None,
+            args: Vec::new(),
+            span,
+        };
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::STRING => out.language = Some(self.string(&c)),
+                Rule::external_function_call => {
+                    for part in c.into_inner() {
+                        match part.as_rule() {
+                            Rule::component_reference => {
+                                out.output = Some(self.component_reference(part)?)
+                            }
+                            Rule::IDENT => out.function = Some(self.ident(&part)),
+                            Rule::expression_list => self.expression_list(part, &mut out.args)?,
+                            _ => {}
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(out)
     }
 }
