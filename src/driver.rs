@@ -16,6 +16,7 @@ use crate::units::{check_units, UnitCheck};
 /// What to load and flatten.
 #[derive(Debug, Clone, Default)]
 pub struct ModelRequest {
+    /// The model file; empty when `model` names a class on the library path.
     pub file: PathBuf,
     /// Qualified model name; default: the file's only or last model.
     pub model: Option<String>,
@@ -60,6 +61,20 @@ pub fn load(req: &ModelRequest) -> (Library, Result<ClassId, Vec<Diagnostic>>) {
     }
     if let Some(c) = bundled_components() {
         lib.add_path(&c);
+    }
+    // No file: `--model` names a class on the library path.
+    if req.file.as_os_str().is_empty() {
+        let chosen = match req.model.as_deref() {
+            Some(name) => choose_model(&mut lib, &[], Some(name)),
+            None => Err(vec![Diagnostic::new(
+                Code::Cli,
+                "no model given: name a model file, or a class on the library path with `--model`",
+            )
+            .with_help(
+                "e.g. `oleo check model.mo`, or `oleo check --lib DIR --model Pkg.Examples.First`",
+            )]),
+        };
+        return (lib, chosen);
     }
     // As in Dymola, the model file's own folder is searched last: a model can use the
     // classes of its sibling files (models/ShimmyLqr.mo extends models/ShimmyStringTyre.mo)

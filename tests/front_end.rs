@@ -269,3 +269,28 @@ end A;
     assert_eq!(o.status.code(), Some(0), "{out}\n{err}");
     assert!(out.starts_with("A:"), "{out}");
 }
+
+/// `--model` naming a class on the library path needs no file: the same model as when its
+/// file is given; without either, a usage error (exit 1) that says what to give.
+#[test]
+fn a_library_class_runs_without_a_file() {
+    let by_file = oleo(&["check", "tests/models/Oscillator50Hz.mo"]);
+    let by_name = oleo(&[
+        "check",
+        "--lib",
+        "tests/models",
+        "--model",
+        "Oscillator50Hz",
+    ]);
+    let (out_file, err_file) = text(&by_file);
+    let (out_name, err_name) = text(&by_name);
+    assert_eq!(by_file.status.code(), Some(0), "{err_file}");
+    assert_eq!(by_name.status.code(), Some(0), "{err_name}");
+    assert_eq!(out_file, out_name);
+    let neither = oleo(&["check", "--lib", "tests/models"]);
+    let (_, err) = text(&neither);
+    assert_eq!(neither.status.code(), Some(1), "{err}");
+    assert!(err.contains("no model given"), "{err}");
+    let unknown = oleo(&["check", "--lib", "tests/models", "--model", "NoSuchModel"]);
+    assert_eq!(unknown.status.code(), Some(1));
+}

@@ -179,3 +179,16 @@ fn model_algorithms_compute_their_assignments_in_statement_order() {
         check(name, err, 1e-6);
     }
 }
+
+/// An edge of a Boolean defined by an equation fires its `when` at that event.
+#[test]
+fn an_edge_of_a_defined_boolean_fires_at_its_event() {
+    let r = simulate("tests/sim/EdgeOfDefinedBoolean.mo", Run::default());
+    let since = |t: f64| if t > 0.3 { t - 0.3 } else { 0.0 };
+    // The switch is a time event, located to rounding.
+    check(
+        "sinceOff",
+        max_err_away_from(&r.time, &r.col("sinceOff"), &[0.3], 1e-3, since),
+        1e-9,
+    );
+}

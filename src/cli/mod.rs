@@ -44,8 +44,9 @@ pub(crate) use request;
 
 #[derive(Args)]
 pub struct ModelArgs {
-    /// The model file (`.mo`), or a package's `package.mo`.
-    pub file: PathBuf,
+    /// The model file (`.mo`), or a package's `package.mo`; optional when `--model` names
+    /// a class on the library path (`--lib DIR --model Modelica.Blocks.Examples.PID_Controller`).
+    pub file: Option<PathBuf>,
     /// Qualified name of the model (default: the file's only or last model).
     #[arg(long)]
     pub model: Option<String>,
@@ -92,7 +93,7 @@ impl ModelArgs {
         }
         params.extend(self.params.iter().cloned());
         Ok(ModelRequest {
-            file: self.file.clone(),
+            file: self.file.clone().unwrap_or_default(),
             model: self.model.clone(),
             libs: self.libs.clone(),
             params,

@@ -69,7 +69,16 @@ impl Table {
             let bounds = var
                 .and_then(|v| dae.model.variables.get(v))
                 .map(|x| Bounds::of(x, &mut |p| values.get(p).copied()));
-            inv_scale.push(1.0 / bounds.map_or(1.0, |b| b.scale()));
+            // A discrete variable is assigned, not integrated: a huge value there (a time
+            // initialised to -inf, as in the MSL's switch with arc) is not divergence.
+            let discrete = var
+                .and_then(|v| dae.model.variables.get(v))
+                .is_some_and(|x| x.variability == crate::flat::Variability::Discrete);
+            inv_scale.push(if discrete {
+                0.0
+            } else {
+                1.0 / bounds.map_or(1.0, |b| b.scale())
+            });
             if let (Some(b), Some(v)) = (bounds, var) {
                 if b.any() {
                     bounded.push(Bounded {

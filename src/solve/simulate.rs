@@ -1111,6 +1111,9 @@ impl Simulation {
             // Integer parts first: `when integer(time/T) > pre(c)` sees the new value.
             let dirs = if iteration == 0 { roots } else { &[] };
             let jumped = self.update_jumps(sys, t, y, yp, Some(dirs));
+            // Discrete definitions first, so that `when edge(off)` sees `off` change in
+            // the round where `pre(off)` still holds the old value.
+            let defined_first = self.update_discrete(sys, t, y, yp);
             let conds = self.when_values(sys, t, y, yp);
             let mut actions = vec![0.0; self.action_nodes.len()];
             let _ = sys.eval_extra(ACTIONS, t, y, yp, &mut actions);
@@ -1168,7 +1171,7 @@ impl Simulation {
                 }
             }
             *when_prev = conds;
-            let discrete_changed = self.update_discrete(sys, t, y, yp);
+            let discrete_changed = self.update_discrete(sys, t, y, yp) || defined_first;
             // Consistent algebraic variables for the new discrete state.
             // IDA's counters restart at a re-initialisation: keep what they counted.
             let st = ida.stats();
