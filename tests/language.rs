@@ -192,3 +192,24 @@ fn an_edge_of_a_defined_boolean_fires_at_its_event() {
         1e-9,
     );
 }
+
+/// Iterators without a range take the size of the dimension they index.
+#[test]
+fn iterators_without_a_range_span_the_arrays_they_index() {
+    let r = simulate("tests/sim/ImplicitRanges.mo", Run::default());
+    let cases: [Case; 9] = [
+        ("pairSum", |_| 4.0),
+        ("x[1]", |t| (-t).exp()),
+        ("x[2]", |t| (-2.0 * t).exp()),
+        ("x[3]", |t| (-3.0 * t).exp()),
+        ("x[4]", |t| (-4.0 * t).exp()),
+        ("total", |_| 10.0),
+        ("rowSums[1]", |_| 6.0),
+        ("rowSums[2]", |_| 15.0),
+        ("weighted", |_| 30.0),
+    ];
+    for (name, exact) in cases {
+        // Tolerance 1e-9 in the annotation.
+        check(name, max_err(&r.time, &r.col(name), exact), 1e-7);
+    }
+}

@@ -273,7 +273,9 @@ impl<'a> Flattener<'a> {
             .first()
             .ok_or_else(|| bad_args(name, "needs an expression", span))?;
         let mut out = Vec::new();
-        self.for_each_iteration(&args.iterators, scope, iters, span, &mut |f, it| {
+        let iterators =
+            super::implicit_range::fill(&args.iterators, super::implicit_range::Body::Expr(body));
+        self.for_each_iteration(&iterators, scope, iters, span, &mut |f, it| {
             let v = f.translate(body, scope, it)?;
             out.push(f.expect_scalar(&v, "a reduction term", span)?);
             Ok(())

@@ -150,7 +150,11 @@ impl<'a> Flattener<'a> {
                 self.record_connect(a, b, scope, iters, span)
             }
             EquationKind::For { indices, body } => {
-                self.for_each_iteration(indices, scope, iters, span, &mut |f, it| {
+                let indices = super::implicit_range::fill(
+                    indices,
+                    super::implicit_range::Body::Equations(body),
+                );
+                self.for_each_iteration(&indices, scope, iters, span, &mut |f, it| {
                     for e in body {
                         f.translate_equation(e, scope, it, ctx, out)?;
                     }
@@ -597,7 +601,11 @@ impl<'a> Flattener<'a> {
                 }
             }
             EquationKind::For { indices, body } => {
-                self.for_each_iteration(indices, scope, iters, span, &mut |f, it| {
+                let indices = super::implicit_range::fill(
+                    indices,
+                    super::implicit_range::Body::Equations(body),
+                );
+                self.for_each_iteration(&indices, scope, iters, span, &mut |f, it| {
                     for b in body {
                         f.when_action(b, scope, it, acts)?;
                     }
@@ -817,7 +825,11 @@ impl<'a> Flattener<'a> {
                 }
             }
             StatementKind::For { indices, body } => {
-                self.for_each_iteration(indices, scope, iters, span, &mut |f, it| {
+                let indices = super::implicit_range::fill(
+                    indices,
+                    super::implicit_range::Body::Statements(body),
+                );
+                self.for_each_iteration(&indices, scope, iters, span, &mut |f, it| {
                     for b in body {
                         f.translate_statement(b, scope, it, in_function, out)?;
                     }

@@ -216,7 +216,9 @@ impl<'a> Flattener<'a> {
             }
             ExprKind::ArrayComprehension { body, iterators } => {
                 let mut vals = Vec::new();
-                self.for_each_iteration(iterators, scope, iters, span, &mut |f, it| {
+                let iterators =
+                    super::implicit_range::fill(iterators, super::implicit_range::Body::Expr(body));
+                self.for_each_iteration(&iterators, scope, iters, span, &mut |f, it| {
                     vals.push(f.translate(body, scope, it)?);
                     Ok(())
                 })?;
@@ -352,10 +354,15 @@ impl<'a> Flattener<'a> {
             return body(self, iters);
         };
         let Some(range) = &first.range else {
-            return Err(unsupported(
-                "`for` iterators without an explicit range",
-                first.name.span,
-            ));
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!(
+                    "the range of `{}` cannot be deduced: the loop uses it as no array's subscript",
+                    first.name.name
+                ),
+            )
+            .at(first.name.span)
+            .with_help(format!("write the range: `for {} in 1:n`", first.name.name)));
         };
         let values: Vec<Value> = match &range.kind {
             ExprKind::Range { start, step, stop } => {

@@ -15,6 +15,7 @@ mod connect;
 mod equations;
 mod expr;
 mod function;
+mod implicit_range;
 mod modifier;
 mod unconnected;
 mod variability;
