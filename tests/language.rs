@@ -213,3 +213,28 @@ fn iterators_without_a_range_span_the_arrays_they_index() {
         check(name, max_err(&r.time, &r.col(name), exact), 1e-7);
     }
 }
+
+/// `cat(k, ...)` joins arrays along dimension k, row-major; `matrix`; matrix powers.
+#[test]
+fn cat_joins_arrays_along_any_dimension() {
+    let r = simulate("tests/sim/ArrayConcatenation.mo", Run::default());
+    let cases: [Case; 14] = [
+        ("col[1,1]", |t| t),
+        ("col[2,1]", |_| 2.0),
+        ("cube[1,2]", |t| 3.0 * t),
+        ("cube[2,1]", |_| 0.0),
+        ("none[1,2]", |_| 0.0),
+        ("c[1,2]", |t| 2.0 * t),
+        ("c[1,3]", |_| 5.0),
+        ("c[2,1]", |t| 3.0 * t),
+        ("c[2,3]", |_| 6.0),
+        ("d[2,2]", |t| 4.0 * t),
+        ("d[3,1]", |_| 7.0),
+        ("d[3,2]", |_| 8.0),
+        ("e[3]", |_| 3.0),
+        ("e[5]", |_| 5.0),
+    ];
+    for (name, exact) in cases {
+        check(name, max_err(&r.time, &r.col(name), exact), 1e-12);
+    }
+}

@@ -490,6 +490,28 @@ impl<'a> Flattener<'a> {
                     }
                 }
             }
+            "matrix" => {
+                // Spec 10.3.3: the first two dimensions kept, any further ones of size 1.
+                let vals = self.positional(name, args, 1, 1, scope, iters, span)?;
+                let d = vals[0].dims();
+                let xs = vals[0].clone().into_elements();
+                let dims = match d.as_slice() {
+                    [] => vec![1, 1],
+                    [n] => vec![*n, 1],
+                    [r, c, rest @ ..] if rest.iter().all(|x| *x == 1) => vec![*r, *c],
+                    _ => {
+                        return Err(bad_args(
+                            name,
+                            &format!(
+                                "needs dimensions beyond the second of size 1, got {}",
+                                show_dims(&d)
+                            ),
+                            span,
+                        ))
+                    }
+                };
+                Val::A(dims, xs)
+            }
             "vector" => {
                 let vals = self.positional(name, args, 1, 1, scope, iters, span)?;
                 let xs = vals[0].clone().into_elements();
@@ -557,34 +579,28 @@ impl<'a> Flattener<'a> {
                     .map_err(|e| self.eval_error(e, span))?
                     .as_i64()
                     .unwrap_or(0);
-                if k != 1 {
-                    return Err(super::unsupported(
-                        "`cat` along a dimension other than 1",
+                let parts: Vec<(Vec<usize>, Vec<Expr>)> = vals[1..]
+                    .iter()
+                    .map(|v| (v.dims(), v.clone().into_elements()))
+                    .collect();
+                let Some(dims) = concatenated_dims(&parts, k) else {
+                    return Err(bad_args(
+                        name,
+                        &format!("needs arrays of at least {k} dimension(s) that agree outside dimension {k}"),
                         span,
                     ));
-                }
+                };
+                // Row-major: the dimensions before k repeat; each argument contributes its
+                // block of the dimensions from k on.
+                let k = (k - 1) as usize;
+                let outer: usize = dims[..k].iter().product();
                 let mut items = Vec::new();
-                let mut first = 0;
-                let mut inner: Option<Vec<usize>> = None;
-                for v in &vals[1..] {
-                    let d = v.dims();
-                    let (Some(n), rest) = (d.first().copied(), d.get(1..).unwrap_or(&[]).to_vec())
-                    else {
-                        return Err(bad_args(name, "needs array arguments", span));
-                    };
-                    if inner.as_ref().is_some_and(|i| *i != rest) {
-                        return Err(bad_args(
-                            name,
-                            "needs arrays that agree outside the concatenated dimension",
-                            span,
-                        ));
+                for o in 0..outer {
+                    for (d, elements) in &parts {
+                        let block: usize = d[k..].iter().product();
+                        items.extend(elements[o * block..(o + 1) * block].iter().cloned());
                     }
-                    inner = Some(rest);
-                    first += n;
-                    items.extend(v.clone().into_elements());
                 }
-                let mut dims = vec![first];
-                dims.extend(inner.unwrap_or_default());
                 Val::A(dims, items)
             }
             _ => return Ok(None),
@@ -621,4 +637,23 @@ fn builtin_for(name: &str) -> Option<Builtin> {
         "ceil" | "floor" | "integer" => Builtin::from_name(name),
         other => Builtin::from_name(other),
     }
+}
+
+/// The sizes of `cat(k, parts...)`: the parts' sizes with dimension k summed, or `None`
+/// when k is out of range or the parts disagree elsewhere.
+fn concatenated_dims(parts: &[(Vec<usize>, Vec<Expr>)], k: i64) -> Option<Vec<usize>> {
+    let k = usize::try_from(k).ok()?.checked_sub(1)?;
+    let (first, _) = parts.first()?;
+    if k >= first.len() {
+        return None;
+    }
+    let mut dims = first.clone();
+    dims[k] = 0;
+    for (d, _) in parts {
+        if d.len() != first.len() || (0..d.len()).any(|i| i != k && d[i] != first[i]) {
+            return None;
+        }
+        dims[k] += d[k];
+    }
+    Some(dims)
 }

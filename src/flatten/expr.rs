@@ -927,6 +927,21 @@ pub(crate) fn binary(op: BinOp, a: Val, b: Val, span: Span) -> Result<Val, Diagn
             ))
         }
         (Val::A(da, xs), Val::A(db, ys)) if op == Mul => matmul(&da, xs, &db, ys, span),
+        // Matrix power by a literal non-negative Integer (spec 10.6.7): repeated products.
+        (Val::A(d, xs), Val::S(Expr::Integer(n)))
+            if op == Pow && d.len() == 2 && d[0] == d[1] && n >= 0 =>
+        {
+            let size = d[0];
+            let identity: Vec<Expr> = (0..size * size)
+                .map(|k| Expr::Real(if k / size == k % size { 1.0 } else { 0.0 }))
+                .collect();
+            let mut result = Val::A(d.clone(), identity);
+            for _ in 0..n {
+                let Val::A(dr, rs) = result else { break };
+                result = matmul(&dr, rs, &d, xs.clone(), span)?;
+            }
+            Ok(result)
+        }
         (a, b) => Err(Diagnostic::new(
             Code::TypeMismatch,
             format!(
