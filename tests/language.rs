@@ -238,3 +238,23 @@ fn cat_joins_arrays_along_any_dimension() {
         check(name, max_err(&r.time, &r.col(name), exact), 1e-12);
     }
 }
+
+/// Boolean as an index type: the range `Boolean` and Boolean subscripts.
+#[test]
+fn boolean_indices_select_false_then_true() {
+    let r = simulate("tests/sim/BooleanIndices.mo", Run::default());
+    // Elements are named by position: y[1] is y[false].
+    check("y[1]", max_err(&r.time, &r.col("y[1]"), |t| -t), 1e-12);
+    check("y[2]", max_err(&r.time, &r.col("y[2]"), |t| 2.0 * t), 1e-12);
+    check(
+        "selected",
+        max_err_away_from(&r.time, &r.col("selected"), &[0.5], 1e-3, |t| {
+            if t > 0.5 {
+                10.0 * t
+            } else {
+                t
+            }
+        }),
+        1e-12,
+    );
+}

@@ -44,8 +44,13 @@ impl<'a> Flattener<'a> {
                 .with_help(format!("write `{name}(...);` as an equation of its own")));
             }
             if name == "String" {
-                let v = self.positional(name, args, 1, 4, scope, iters, span)?;
-                let x = self.expect_scalar(&v[0], "the argument of String", span)?;
+                // The formatting arguments (significantDigits, minimumLength, leftJustified,
+                // format) only shape message text; the value is what matters here.
+                let Some(first) = args.positional.first() else {
+                    return Err(bad_args(name, "needs the value to convert", span));
+                };
+                let v = self.translate(first, scope, iters)?;
+                let x = self.expect_scalar(&v, "the argument of String", span)?;
                 return Ok(Val::S(Expr::Call {
                     name: "String".into(),
                     args: vec![x],

@@ -468,6 +468,49 @@ impl<'a> Flattener<'a> {
             out.extend(other);
             return Ok(());
         }
+        // Asserts of a branch hold when the branch is taken: `not taken or condition`.
+        let mut guards = Vec::new();
+        let mut none_before: Option<Expr> = None;
+        for (c, _) in &dynamic {
+            let taken = match &none_before {
+                Some(nb) => Expr::binary(ast::BinOp::And, nb.clone(), c.clone()),
+                None => c.clone(),
+            };
+            guards.push(taken);
+            let not_c = Expr::Unary(flat::UnOp::Not, Box::new(c.clone()));
+            none_before = Some(match none_before {
+                Some(nb) => Expr::binary(ast::BinOp::And, nb, not_c),
+                None => not_c,
+            });
+        }
+        guards.push(none_before.unwrap_or(Expr::Bool(true)));
+        let branches = dynamic
+            .iter_mut()
+            .map(|(_, eqs)| eqs)
+            .chain(std::iter::once(&mut other));
+        for (eqs, taken) in branches.zip(guards) {
+            let (asserts, rest): (Vec<_>, Vec<_>) = std::mem::take(eqs)
+                .into_iter()
+                .partition(|e| matches!(e, flat::Equation::Assert { .. }));
+            *eqs = rest;
+            for a in asserts {
+                if let flat::Equation::Assert {
+                    condition,
+                    message,
+                    warning,
+                    origin,
+                } = a
+                {
+                    let not_taken = Expr::Unary(flat::UnOp::Not, Box::new(taken.clone()));
+                    out.push(flat::Equation::Assert {
+                        condition: Expr::binary(ast::BinOp::Or, not_taken, condition),
+                        message,
+                        warning,
+                        origin,
+                    });
+                }
+            }
+        }
         // A condition that changes during simulation: each branch must give the same
         // number of equations; equation k becomes `0 = if c1 then r1_k elseif ... `.
         let n = other.len();

@@ -368,6 +368,16 @@ impl<'a> Flattener<'a> {
             ExprKind::Range { start, step, stop } => {
                 self.range_values(start, step.as_deref(), stop, scope, iters)?
             }
+            // `for b in Boolean`: the type's values, false before true (spec 11.2.2.1).
+            ExprKind::Ref(r)
+                if !r.global
+                    && r.parts.len() == 1
+                    && r.parts[0].subscripts.is_empty()
+                    && r.parts[0].ident.name == "Boolean"
+                    && !iters.iter().any(|(n, _)| n == "Boolean") =>
+            {
+                vec![Value::Bool(false), Value::Bool(true)]
+            }
             _ => {
                 let v = self.translate(range, scope, iters)?;
                 v.into_elements()
@@ -486,6 +496,12 @@ impl<'a> Flattener<'a> {
                             "an array of indices that is known only while simulating",
                             e.span,
                         ));
+                    };
+                    // A Boolean index selects element 1 (false) or 2 (true).
+                    let x = if self.type_of(&x) == crate::flat::ScalarType::Boolean {
+                        Expr::If(vec![(x, Expr::Integer(2))], Box::new(Expr::Integer(1)))
+                    } else {
+                        x
                     };
                     chosen.push(Some(x));
                 }
@@ -795,7 +811,11 @@ impl<'a> Flattener<'a> {
                     let mut out = Vec::new();
                     for x in &vals {
                         let val = self.eval_flat(x).map_err(|err| self.eval_error(err, e.span))?;
-                        let i = val.as_i64().ok_or_else(|| Diagnostic::new(Code::BadSubscript, format!("a subscript must be an Integer, not {val}")).at(e.span))?;
+                        // A Boolean subscript indexes a dimension of type Boolean: false, true.
+                        let i = match val {
+                            Value::Bool(b) => i64::from(b) + 1,
+                            _ => val.as_i64().ok_or_else(|| Diagnostic::new(Code::BadSubscript, format!("a subscript must be an Integer, not {val}")).at(e.span))?,
+                        };
                         if i < 1 || i as usize > n {
                             return Err(Diagnostic::new(Code::BadSubscript, format!("index {i} is out of bounds: the array has size {n} in dimension {}", k + 1)).at(e.span));
                         }

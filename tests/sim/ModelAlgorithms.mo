@@ -1,6 +1,7 @@
 // Algorithm sections in a model: straight-line assignments that read earlier ones, an
 // `if` statement that leaves a variable at its value before the section, a `for` loop, a
-// `when` statement counting ticks, and an assert that only holds inside its `if` branch.
+// `when` statement counting ticks, and asserts that only hold inside their `if` branches
+// (of a statement and of an equation).
 model ModelAlgorithms
   Real x(start = 1, fixed = true);
   Real a;
@@ -11,6 +12,12 @@ model ModelAlgorithms
   Real held(start = 0, fixed = true);
 equation
   der(x) = -x;
+  // Asserts in an `if` equation hold only in their branch (x(0.5) = 0.607).
+  if time > 0.5 then
+    assert(x < 0.65, "after t = 0.5, x has decayed below 0.65");
+  else
+    assert(x > 0.6, "until t = 0.5, x stays above 0.6");
+  end if;
 algorithm
   a := 2 * x;
   b := a + 0.5;
