@@ -16,6 +16,7 @@ mod equations;
 mod expr;
 mod function;
 mod modifier;
+mod restrictions;
 mod unconnected;
 mod variability;
 
@@ -115,6 +116,10 @@ pub(crate) struct Instance {
     /// Names of its `inner` elements already instantiated (their slots no longer hold the
     /// declaration).
     pub inners: std::collections::HashSet<String>,
+    /// The kind of the class it instantiates (`block`, `model`, ...), once filled.
+    pub class_kind: Option<ClassKind>,
+    /// Names of its protected elements (spec 4.1: not accessible by dot notation).
+    pub protected: std::collections::HashSet<String>,
 }
 
 /// Per-variable facts the flattener needs beyond [`flat::Variable`].
@@ -357,6 +362,8 @@ impl<'a> Flattener<'a> {
             decl: Span::default(),
             classes: HashMap::new(),
             inners: std::collections::HashSet::new(),
+            class_kind: None,
+            protected: std::collections::HashSet::new(),
         });
         self.instances.len() - 1
     }
@@ -372,6 +379,12 @@ impl<'a> Flattener<'a> {
         let mut sections = Vec::new();
         let mut stack = Vec::new();
         self.collect(inst, class, m, &mut stack, &mut decls, &mut sections)?;
+        let protected = decls
+            .iter()
+            .filter(|(_, d)| d.protected)
+            .map(|(k, _)| k.clone())
+            .collect();
+        let class_kind = self.lib.get(class).def.kind;
         let slots = decls
             .into_iter()
             .map(|(k, d)| (k, Slot::Pending(Rc::new(d))))
@@ -379,6 +392,8 @@ impl<'a> Flattener<'a> {
         let i = &mut self.instances[inst];
         i.slots = slots;
         i.sections = sections;
+        i.protected = protected;
+        i.class_kind = Some(class_kind);
         Ok(())
     }
 
@@ -425,6 +440,13 @@ impl<'a> Flattener<'a> {
             ClassBody::Short(s) => {
                 let parent = self.lib.get(class).parent.unwrap_or(class);
                 let base = self.lib.lookup_class_in(parent, &s.base.name, 0)?;
+                let base_def = self.lib.get(base).def.clone();
+                restrictions::check_extends(
+                    &def,
+                    &base_def,
+                    &s.base.name.dotted(),
+                    s.base.name.span,
+                )?;
                 let own = match &s.modification {
                     Some(args) => Mod::from_args(
                         args,
@@ -449,6 +471,7 @@ impl<'a> Flattener<'a> {
                 return Err(unsupported(what, def.span));
             }
         }
+        restrictions::check_class(&def)?;
         if let ClassBody::Long(l) = &def.body {
             if let Some((name, _)) = &l.extends_base {
                 stack.pop();
@@ -479,19 +502,12 @@ impl<'a> Flattener<'a> {
                         .lookup_class_in(class, &ext.base, 0)
                         .map_err(|d| d.at(ext.base.span))?;
                     let base_def = self.lib.get(base).def.clone();
-                    if matches!(base_def.kind, ClassKind::Package)
-                        && !matches!(def.kind, ClassKind::Package)
-                    {
-                        return Err(Diagnostic::new(
-                            Code::InvalidUse,
-                            format!(
-                                "a {} cannot extend the package `{}`",
-                                def.kind.keyword(),
-                                ext.base.dotted()
-                            ),
-                        )
-                        .at(ext.base.span));
-                    }
+                    restrictions::check_extends(
+                        &def,
+                        &base_def,
+                        &ext.base.dotted(),
+                        ext.base.span,
+                    )?;
                     let em = match &ext.modification {
                         Some(args) => Mod::from_args(args, scope)?,
                         None => Mod::default(),
@@ -1081,6 +1097,12 @@ impl<'a> Flattener<'a> {
             }
         }?;
         if let Some(n) = &node {
+            if ty.connector
+                && !decl.protected
+                && self.instances[inst].class_kind == Some(ClassKind::Block)
+            {
+                self.check_block_connector(inst, &comp.name.name, n, comp.name.span)?;
+            }
             self.record_connector(inst, &info, &comp, connector_class, n);
         }
         Ok(node)

@@ -1,0 +1,337 @@
+//! Restrictions of the specialized classes (spec 4.7) and of inheritance between them
+//! (spec 7.1.3, 4.5.2, 14.2): checked on the class text as it is collected, so they hold
+//! for every instance and for every class a model inherits from.
+
+use crate::ast::{self, Causality, ClassBody, ClassDef, ClassKind, Element, Section, Variability};
+use crate::diagnostics::{Code, Diagnostic, Span};
+
+/// The kinds of class that a class of kind `derived` may extend (spec 7.1.3), besides
+/// `class`, which any kind may extend (and which may extend any kind).
+fn allowed_bases(derived: ClassKind) -> &'static [ClassKind] {
+    use ClassKind::*;
+    match derived {
+        Package => &[Package],
+        Operator => &[Operator],
+        Function => &[Function],
+        OperatorFunction => &[Function, OperatorFunction],
+        Type => &[Type],
+        Record => &[Record],
+        OperatorRecord => &[OperatorRecord],
+        ExpandableConnector => &[ExpandableConnector],
+        Connector => &[Type, Record, OperatorRecord, Connector],
+        Block => &[Record, Block],
+        Model => &[Record, Block, Model],
+        Class => &[],
+    }
+}
+
+fn kind_allowed(derived: ClassKind, base: ClassKind) -> bool {
+    derived == ClassKind::Class
+        || base == ClassKind::Class
+        || allowed_bases(derived).contains(&base)
+}
+
+fn plural(kind: ClassKind) -> String {
+    match kind {
+        ClassKind::Class => "classes".to_string(),
+        k => format!("{}s", k.keyword()),
+    }
+}
+
+/// `def` (a class of the library) extends `base` (found by the name at `at`): the base's
+/// kind must be one the derived kind may inherit from; an operator record can only be
+/// extended by a short class definition, and no class may extend a class enclosing one;
+/// a short class with array dimensions or `input`/`output` can only be extended alone.
+pub(crate) fn check_extends(
+    def: &ClassDef,
+    base: &ClassDef,
+    base_name: &str,
+    at: Span,
+) -> Result<(), Diagnostic> {
+    if !kind_allowed(def.kind, base.kind) {
+        let allowed = allowed_bases(def.kind)
+            .iter()
+            .map(|k| plural(*k))
+            .chain(std::iter::once("classes".to_string()))
+            .collect::<Vec<_>>()
+            .join(", ");
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "the {} `{}` cannot extend the {} `{base_name}`",
+                def.kind.keyword(),
+                def.name.name,
+                base.kind.keyword()
+            ),
+        )
+        .at(at)
+        .also(base.name.span, format!("`{base_name}` is declared a {} here", base.kind.keyword()))
+        .with_help(format!(
+            "a {} may only extend {allowed} (spec 7.1.3); change the kind of one of the two classes, or use a component instead of inheritance",
+            def.kind.keyword()
+        )));
+    }
+    if base.kind == ClassKind::OperatorRecord && matches!(def.body, ClassBody::Long(_)) {
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!("the operator record `{base_name}` cannot be extended"),
+        )
+        .at(at)
+        .with_help(format!(
+            "only a short class definition may specialise an operator record (`operator record {} = {base_name}(...)`, spec 14.2); declare a component of it instead",
+            def.name.name
+        )));
+    }
+    if let Some(inner) = enclosed_operator_record(base) {
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "`{base_name}` encloses the operator record `{}` and cannot be extended",
+                inner.name.name
+            ),
+        )
+        .at(at)
+        .also(inner.name.span, "the operator record")
+        .with_help(
+            "refer to its classes by name (or import them) instead of extending it (spec 14.2)",
+        ));
+    }
+    if let ClassBody::Short(s) = &base.body {
+        let prefixed = s.causality != Causality::None || !s.base.dims.is_empty();
+        let others = def
+            .elements()
+            .filter(|(_, e)| matches!(e, Element::Component(_) | Element::Extends(_)))
+            .count();
+        if prefixed && others > 1 {
+            let what = if s.base.dims.is_empty() {
+                "an `input`/`output` prefix"
+            } else {
+                "array dimensions"
+            };
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!(
+                    "`{base_name}` is defined with {what}, so `{}` may not declare or inherit other elements besides it",
+                    def.name.name
+                ),
+            )
+            .at(at)
+            .also(base.name.span, format!("`{base_name}` is defined here"))
+            .with_help("extend the class it is defined from instead, or declare a component of it (spec 4.5.2)"));
+        }
+    }
+    Ok(())
+}
+
+/// An operator record defined (at any depth) inside `def`, not `def` itself.
+fn enclosed_operator_record(def: &ClassDef) -> Option<&ClassDef> {
+    for c in def.nested_classes() {
+        if c.kind == ClassKind::OperatorRecord {
+            return Some(c);
+        }
+        if let Some(r) = enclosed_operator_record(c) {
+            return Some(r);
+        }
+    }
+    None
+}
+
+/// The restrictions of a class's own text by its kind (spec 4.7): records and connectors
+/// have no equations, algorithms or protected elements, and their elements no prefixes
+/// that only make sense in models; packages hold classes and constants only.
+pub(crate) fn check_class(def: &ClassDef) -> Result<(), Diagnostic> {
+    let ClassBody::Long(l) = &def.body else {
+        return Ok(());
+    };
+    let kind = def.kind;
+    let what = match kind {
+        ClassKind::Record | ClassKind::OperatorRecord => "a record",
+        ClassKind::Connector | ClassKind::ExpandableConnector => "a connector",
+        ClassKind::Package => "a package",
+        _ => return Ok(()),
+    };
+    let name = &def.name.name;
+    for s in &l.sections {
+        match s {
+            Section::Equations { initial, span, .. } | Section::Algorithm { initial, span, .. }
+                if kind != ClassKind::Package =>
+            {
+                let section = match (s, initial) {
+                    (Section::Equations { .. }, false) => "an equation section",
+                    (Section::Equations { .. }, true) => "an initial equation section",
+                    (_, false) => "an algorithm section",
+                    (_, true) => "an initial algorithm section",
+                };
+                return Err(Diagnostic::new(
+                    Code::InvalidUse,
+                    format!("{what} cannot have {section}, but `{name}` has one"),
+                )
+                .at(*span)
+                .with_help(format!(
+                    "move the equations into a model that uses `{name}`, or declare `{name}` as a model (spec 4.7)"
+                )));
+            }
+            Section::Elements {
+                protected: true,
+                elements,
+            } if kind != ClassKind::Package => {
+                if let Some(e) = elements.iter().find(|e| !matches!(e, Element::Import(_))) {
+                    return Err(Diagnostic::new(
+                        Code::InvalidUse,
+                        format!("{what} cannot have protected elements, but `{name}` has"),
+                    )
+                    .at(element_span(e))
+                    .with_help("make the element public, or move it out of the class (spec 4.7)"));
+                }
+            }
+            Section::Elements { elements, .. } => {
+                for e in elements {
+                    let Element::Component(c) = e else { continue };
+                    check_component(kind, what, name, c)?;
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+fn check_component(
+    kind: ClassKind,
+    what: &str,
+    class: &str,
+    c: &ast::Component,
+) -> Result<(), Diagnostic> {
+    let tp = &c.type_prefixes;
+    let p = &c.prefixes;
+    let bad = match kind {
+        ClassKind::Package => {
+            if tp.variability != Variability::Constant {
+                let has = match tp.variability {
+                    Variability::Continuous => "a variable".to_string(),
+                    v => format!("a {}", v.keyword()),
+                };
+                return Err(Diagnostic::new(
+                    Code::InvalidUse,
+                    format!(
+                        "a package may only contain classes and constants, but `{}` in `{class}` is {has}",
+                        c.name.name
+                    ),
+                )
+                .at(c.name.span)
+                .with_help(format!(
+                    "declare it `constant {} {}`, or move it into a model (spec 4.7)",
+                    c.type_spec.name.dotted(),
+                    c.name.name
+                )));
+            }
+            None
+        }
+        ClassKind::Record | ClassKind::OperatorRecord => {
+            if p.inner {
+                Some("inner")
+            } else if p.outer {
+                Some("outer")
+            } else if tp.flow {
+                Some("flow")
+            } else if tp.stream {
+                Some("stream")
+            } else if tp.causality == Causality::Input {
+                Some("input")
+            } else if tp.causality == Causality::Output {
+                Some("output")
+            } else {
+                None
+            }
+        }
+        _ => {
+            if p.inner {
+                Some("inner")
+            } else if p.outer {
+                Some("outer")
+            } else {
+                None
+            }
+        }
+    };
+    match bad {
+        Some(prefix) => Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "an element of {what} cannot be `{prefix}`, but `{}` in `{class}` is",
+                c.name.name
+            ),
+        )
+        .at(c.span)
+        .with_help(format!(
+            "remove `{prefix}` from the declaration (spec 4.7); put the prefix on the component of `{class}` instead where Modelica allows it"
+        ))),
+        None => Ok(()),
+    }
+}
+
+fn element_span(e: &Element) -> Span {
+    match e {
+        Element::Extends(x) => x.span,
+        Element::Import(i) => i.span,
+        Element::Class(c) => c.name.span,
+        Element::Component(c) => c.name.span,
+    }
+}
+
+impl super::Flattener<'_> {
+    /// A public connector component of a block must give every connector variable a
+    /// direction (spec 4.7): `input`/`output` on the variable or on an enclosing part.
+    pub(crate) fn check_block_connector(
+        &mut self,
+        block: super::InstanceId,
+        name: &str,
+        node: &super::Node,
+        at: Span,
+    ) -> Result<(), Diagnostic> {
+        let leaves = self.leaves(node, String::new())?;
+        for (rel, v) in leaves {
+            if self.model.variables[v].causality != Causality::None {
+                continue;
+            }
+            let mut up = Some(self.meta[v].owner);
+            let mut directed = false;
+            while let Some(i) = up {
+                if i == block {
+                    break;
+                }
+                if self.instances[i].causality != Causality::None {
+                    directed = true;
+                    break;
+                }
+                up = self.instances[i].parent;
+            }
+            if directed {
+                continue;
+            }
+            let var = if rel.is_empty() {
+                name.to_string()
+            } else {
+                format!("{name}.{rel}")
+            };
+            let block_name = self.instances[block].path.clone();
+            let owner = if block_name.is_empty() {
+                "this block".to_string()
+            } else {
+                format!("block `{block_name}`")
+            };
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!(
+                    "`{var}` in the connector `{name}` of {owner} is neither input nor output"
+                ),
+            )
+            .at(at)
+            .also(self.model.variables[v].span, "declared here without a direction")
+            .with_help(format!(
+                "a block's public connectors must have `input` or `output` on every variable (spec 4.7): declare `input`/`output` on `{name}` or its variables, make the connector protected, or make the class a model"
+            )));
+        }
+        Ok(())
+    }
+}
