@@ -35,6 +35,9 @@ pub struct ClassNode {
     child_names: Option<Rc<Vec<String>>>,
     /// Its resolved `extends` bases, once every base resolved without a guarded cycle.
     bases: Option<Rc<Vec<ClassId>>>,
+    /// Declared in a protected section of its parent (spec 4.1: not accessible by dot
+    /// notation from outside the parent).
+    pub protected: bool,
 }
 
 /// A root of the search path: either a folder of packages or one package folder.
@@ -308,6 +311,7 @@ impl Library {
             children: HashMap::new(),
             child_names: None,
             bases: None,
+            protected: false,
         });
         id
     }
@@ -491,8 +495,14 @@ impl Library {
         let def = node.def.clone();
         let dir = node.dir.clone();
         let mut found = None;
-        if let Some(c) = def.nested_classes().find(|c| c.name.name == name) {
-            found = Some(self.push_class(c.clone(), Some(id), None));
+        let nested = def.elements().find_map(|(protected, e)| match e {
+            Element::Class(c) if c.name.name == name => Some((protected, c)),
+            _ => None,
+        });
+        if let Some((protected, c)) = nested {
+            let c = self.push_class(c.as_ref().clone(), Some(id), None);
+            self.classes[c.0 as usize].protected = protected;
+            found = Some(c);
         } else if let Some(dir) = dir {
             let sub = dir.join(name);
             if sub.join("package.mo").is_file() {
@@ -653,7 +663,7 @@ impl Library {
         };
         if !name.global {
             if let Some(c) = self.local_class(scope, first) {
-                return self.resolve_rest(c, name, 1, depth);
+                return self.resolve_rest(c, name, 1, depth, scope);
             }
         }
         match self.classes[scope.0 as usize].parent {
@@ -729,9 +739,10 @@ impl Library {
         name: &Name,
         from: usize,
         depth: usize,
+        written_in: ClassId,
     ) -> Result<ClassId, Diagnostic> {
         let parts: Vec<String> = name.parts.iter().map(|p| p.name.clone()).collect();
-        match self.resolve_members(start, &parts[from..], depth)? {
+        match self.resolve_members_from(start, &parts[from..], depth, Some(written_in))? {
             Found::Class(c) => Ok(c),
             _ => Err(Diagnostic::new(
                 Code::UnknownClass,
@@ -754,9 +765,30 @@ impl Library {
         parts: &[String],
         depth: usize,
     ) -> Result<Found, Diagnostic> {
+        self.resolve_members_from(start, parts, depth, None)
+    }
+
+    /// `resolve_members` for a name written in class `from`: the parts are reached by dot
+    /// notation, so none may be a protected element (spec 4.1) unless `from` is inside
+    /// the class that declares it.
+    pub fn resolve_members_from(
+        &mut self,
+        start: ClassId,
+        parts: &[String],
+        depth: usize,
+        from: Option<ClassId>,
+    ) -> Result<Found, Diagnostic> {
         let mut cur = start;
         for (i, p) in parts.iter().enumerate() {
             if let Some(c) = self.member_class(cur, p, depth) {
+                if let Some(from) = from {
+                    let declared_in = self.classes[c.0 as usize].parent;
+                    if self.classes[c.0 as usize].protected
+                        && !declared_in.is_some_and(|d| self.encloses(d, from))
+                    {
+                        return Err(self.protected_access(cur, p, "class"));
+                    }
+                }
                 cur = c;
                 continue;
             }
@@ -789,6 +821,11 @@ impl Library {
                 return Err(d);
             }
             if let Some(owner) = self.member_component(cur, p, depth) {
+                if let Some(from) = from {
+                    if self.component_protected(owner, p) && !self.encloses(owner, from) {
+                        return Err(self.protected_access(cur, p, "element"));
+                    }
+                }
                 return Ok(Found::Component {
                     owner,
                     name: p.clone(),
@@ -806,6 +843,39 @@ impl Library {
         Ok(Found::Class(cur))
     }
 
+    /// `class` is `inner` or encloses it (lexically).
+    fn encloses(&self, class: ClassId, inner: ClassId) -> bool {
+        let mut cur = Some(inner);
+        while let Some(c) = cur {
+            if c == class {
+                return true;
+            }
+            cur = self.classes[c.0 as usize].parent;
+        }
+        false
+    }
+
+    /// The component `name` declared in `owner` is in a protected section.
+    fn component_protected(&self, owner: ClassId, name: &str) -> bool {
+        self.classes[owner.0 as usize]
+            .def
+            .elements()
+            .any(|(protected, e)| {
+                protected && matches!(e, Element::Component(c) if c.name.name == name)
+            })
+    }
+
+    fn protected_access(&self, cur: ClassId, p: &str, what: &str) -> Diagnostic {
+        let full = self.classes[cur.0 as usize].full_name.clone();
+        Diagnostic::new(
+            Code::InvalidUse,
+            format!("the {what} `{p}` is protected in `{full}` and cannot be reached as `{full}.{p}` from outside it"),
+        )
+        .with_help(format!(
+            "protected elements are only visible inside their class and the classes extending it, by their simple name (spec 4.1); move `{p}` to a public section of `{full}`, or refer to it from inside"
+        ))
+    }
+
     /// Lexical lookup of a (possibly qualified) name from `scope` (None: top level).
     pub fn lookup_in(
         &mut self,
@@ -813,6 +883,18 @@ impl Library {
         global: bool,
         parts: &[String],
         depth: usize,
+    ) -> Result<Found, Diagnostic> {
+        self.lookup_in_from(scope, global, parts, depth, scope)
+    }
+
+    /// `lookup_in` for a name written in class `from` (visibility checked from there).
+    pub fn lookup_in_from(
+        &mut self,
+        scope: Option<ClassId>,
+        global: bool,
+        parts: &[String],
+        depth: usize,
+        from: Option<ClassId>,
     ) -> Result<Found, Diagnostic> {
         if depth > MAX_LOOKUP_DEPTH {
             return Err(Diagnostic::new(
@@ -831,7 +913,7 @@ impl Library {
             while let Some(s) = cur {
                 if let Some(found) = self.lookup_first_in_class(s, first, depth)? {
                     return match found {
-                        Found::Class(c) => self.resolve_members(c, &parts[1..], depth),
+                        Found::Class(c) => self.resolve_members_from(c, &parts[1..], depth, from),
                         Found::Component { owner, name, .. } => Ok(Found::Component {
                             owner,
                             name,
@@ -847,7 +929,7 @@ impl Library {
             }
         }
         match self.top_level(first) {
-            Some(c) => self.resolve_members(c, &parts[1..], depth),
+            Some(c) => self.resolve_members_from(c, &parts[1..], depth, from),
             None => {
                 let mut d = Diagnostic::new(
                     Code::UnknownClass,
@@ -893,7 +975,7 @@ impl Library {
                 ImportKind::Qualified(n) => {
                     if n.parts.last().map(|p| p.name == first).unwrap_or(false) {
                         hits.push((
-                            self.lookup_in(None, true, &as_parts(n), depth + 1)
+                            self.lookup_in_from(None, true, &as_parts(n), depth + 1, Some(s))
                                 .map_err(|d| d.at(n.span))?,
                             imp.span,
                         ));
@@ -902,7 +984,7 @@ impl Library {
                 ImportKind::Renaming(alias, n) => {
                     if alias.name == first {
                         hits.push((
-                            self.lookup_in(None, true, &as_parts(n), depth + 1)
+                            self.lookup_in_from(None, true, &as_parts(n), depth + 1, Some(s))
                                 .map_err(|d| d.at(n.span))?,
                             imp.span,
                         ));
@@ -913,7 +995,7 @@ impl Library {
                         let mut p = as_parts(n);
                         p.push(first.to_string());
                         hits.push((
-                            self.lookup_in(None, true, &p, depth + 1)
+                            self.lookup_in_from(None, true, &p, depth + 1, Some(s))
                                 .map_err(|d| d.at(n.span))?,
                             imp.span,
                         ));
@@ -924,9 +1006,16 @@ impl Library {
                         .lookup_in(None, true, &as_parts(n), depth + 1)
                         .map_err(|d| d.at(n.span))?;
                     if let Found::Class(p) = pkg {
-                        if let Some(c) = self.member_class(p, first, depth + 1) {
+                        // Protected elements are not imported (spec 5.3.1).
+                        if let Some(c) = self
+                            .member_class(p, first, depth + 1)
+                            .filter(|c| !self.classes[c.0 as usize].protected)
+                        {
                             wildcard.push((Found::Class(c), imp.span));
-                        } else if let Some(owner) = self.member_component(p, first, depth + 1) {
+                        } else if let Some(owner) = self
+                            .member_component(p, first, depth + 1)
+                            .filter(|o| !self.component_protected(*o, first))
+                        {
                             wildcard.push((
                                 Found::Component {
                                     owner,

@@ -11,7 +11,7 @@ use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::flat::{Builtin, Expr, Value, Variability};
 
 use super::connect::ref_text;
-use super::{unsupported, Flattener, InstKind, Node, Scope};
+use super::{unsupported, Flattener, InstKind, Node, Scope, Slot};
 use crate::library::Found;
 
 /// A translated expression: a scalar or a row-major array of scalars.
@@ -668,6 +668,7 @@ impl<'a> Flattener<'a> {
             r.parts[idx].ident.span,
         )?;
         for p in &r.parts[idx + 1..] {
+            self.check_member_visible(&node, p)?;
             node = self.member_node(node, p)?;
             node = self.apply_subscripts(node, &p.subscripts, scope, iters, p.ident.span)?;
         }
@@ -703,6 +704,35 @@ impl<'a> Flattener<'a> {
             }
         }
         d
+    }
+
+    /// `a.x` with `x` protected in `a`'s class: not accessible by dot notation (spec 4.1).
+    fn check_member_visible(&self, node: &Node, p: &ast::RefPart) -> Result<(), Diagnostic> {
+        let inst = match node {
+            Node::Inst(i) => *i,
+            Node::Array(_, items) => match items.first() {
+                Some(Node::Inst(i)) => *i,
+                _ => return Ok(()),
+            },
+            Node::Var(_) => return Ok(()),
+        };
+        let name = &p.ident.name;
+        if !self.instances[inst].protected.contains(name) {
+            return Ok(());
+        }
+        let path = self.instances[inst].path.clone();
+        let mut d = Diagnostic::new(
+            Code::InvalidUse,
+            format!("`{name}` is protected in `{path}` and cannot be accessed as `{path}.{name}`"),
+        )
+        .at(p.ident.span)
+        .with_help(format!(
+            "protected elements are only visible inside their class, by their simple name (spec 4.1); make `{name}` public in the class of `{path}`, or give that class a public output for it"
+        ));
+        if let Some(Slot::Pending(decl)) = self.instances[inst].slots.get(name) {
+            d = d.also(decl.comp.name.span, "declared protected here");
+        }
+        Err(d)
     }
 
     /// Select member `p` of a node (mapping over arrays of instances).

@@ -378,7 +378,18 @@ impl<'a> Flattener<'a> {
         let mut decls: IndexMap<String, Decl> = IndexMap::new();
         let mut sections = Vec::new();
         let mut stack = Vec::new();
-        self.collect(inst, class, m, &mut stack, &mut decls, &mut sections)?;
+        // The modifier of a component (not of the simulated model itself, whose only
+        // modifiers are `--param` overrides) comes from outside the class.
+        let outside = self.instances[inst].parent.is_some();
+        self.collect(
+            inst,
+            class,
+            m,
+            outside,
+            &mut stack,
+            &mut decls,
+            &mut sections,
+        )?;
         let protected = decls
             .iter()
             .filter(|(_, d)| d.protected)
@@ -414,11 +425,14 @@ impl<'a> Flattener<'a> {
     }
 
     /// Gather declarations (own and inherited) with merged modifiers, and the sections.
+    #[allow(clippy::too_many_arguments)]
     fn collect(
         &mut self,
         inst: InstanceId,
         class: ClassId,
         m: &Mod,
+        // `m` is a component's modifier (written outside the class), not an extends one.
+        outside: bool,
         stack: &mut Vec<ClassId>,
         decls: &mut IndexMap<String, Decl>,
         sections: &mut Vec<Sections>,
@@ -458,7 +472,7 @@ impl<'a> Flattener<'a> {
                     None => Mod::default(),
                 };
                 let merged = modifier::merge(m, &own, &def.name.name)?;
-                let r = self.collect(inst, base, &merged, stack, decls, sections);
+                let r = self.collect(inst, base, &merged, outside, stack, decls, sections);
                 stack.pop();
                 return r;
             }
@@ -513,7 +527,7 @@ impl<'a> Flattener<'a> {
                         None => Mod::default(),
                     };
                     let before = decls.len();
-                    self.collect(inst, base, &em, stack, decls, sections)?;
+                    self.collect(inst, base, &em, false, stack, decls, sections)?;
                     // Inherited elements are protected when the extends clause is.
                     if protected {
                         for (_, d) in decls.iter_mut().skip(before) {
@@ -535,6 +549,13 @@ impl<'a> Flattener<'a> {
                         if c.prefixes.redeclare {
                             // `redeclare T x` in a class body replaces the inherited `x`.
                             check_replaceable(&prev.comp, c.span)?;
+                            if prev.protected != protected {
+                                return Err(visibility_changed(
+                                    &c.name,
+                                    prev.protected,
+                                    prev.comp.name.span,
+                                ));
+                            }
                             let mut comp = c.clone();
                             comp.condition = comp.condition.or_else(|| prev.comp.condition.clone());
                             let protected = prev.protected;
@@ -632,6 +653,25 @@ impl<'a> Flattener<'a> {
                         }),
                         None => None,
                     };
+                    if outside {
+                        if let Some((_, d)) = decls.get_index(i).filter(|(_, d)| d.protected) {
+                            let full = self.lib.get(class).full_name.clone();
+                            let verb = if redeclared.is_some() {
+                                "redeclared"
+                            } else {
+                                "modified"
+                            };
+                            return Err(Diagnostic::new(
+                                Code::InvalidUse,
+                                format!("`{name}` is protected in `{full}` and cannot be {verb} from outside it"),
+                            )
+                            .at(child.span.unwrap_or(d.comp.name.span))
+                            .also(d.comp.name.span, "declared protected here")
+                            .with_help(format!(
+                                "a protected element may only be modified in an `extends` clause or in its own declaration (spec 4.1); make `{name}` public, or modify it where `{full}` is extended"
+                            )));
+                        }
+                    }
                     if let Some((_, d)) = decls.get_index_mut(i) {
                         let base = constraining_mod.as_ref().unwrap_or(&d.modifier);
                         d.modifier = modifier::merge(child, base, name)?;
@@ -647,6 +687,9 @@ impl<'a> Flattener<'a> {
                 }
                 None if matches!(child.redeclare.as_deref(), Some(Redeclared::Class { .. })) => {
                     if let Some(Redeclared::Class { def, scope }) = child.redeclare.as_deref() {
+                        if outside {
+                            self.check_class_redeclare_visible(class, def)?;
+                        }
                         self.redeclare_class(inst, class, def, *scope)?;
                     }
                 }
@@ -670,6 +713,32 @@ impl<'a> Flattener<'a> {
         }
         stack.pop();
         Ok(())
+    }
+
+    /// A protected class is not redeclared from outside its class (spec 4.1).
+    fn check_class_redeclare_visible(
+        &mut self,
+        class: ClassId,
+        def: &ast::ClassDef,
+    ) -> Result<(), Diagnostic> {
+        let name = &def.name.name;
+        let Some(original) = self.lib.member_class(class, name, 0) else {
+            return Ok(());
+        };
+        if !self.lib.get(original).protected {
+            return Ok(());
+        }
+        let full = self.lib.get(class).full_name.clone();
+        let at = self.lib.get(original).def.name.span;
+        Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!("the class `{name}` is protected in `{full}` and cannot be redeclared from outside it"),
+        )
+        .at(def.name.span)
+        .also(at, "declared protected here")
+        .with_help(format!(
+            "redeclare it in an `extends` clause of `{full}` instead, or make it public (spec 4.1)"
+        )))
     }
 
     /// `redeclare model M = B(...)` in a modifier of `inst` (whose class is `class`): `M`
@@ -914,11 +983,14 @@ impl<'a> Flattener<'a> {
     ) -> Result<Found, Diagnostic> {
         if let (false, Some(inst), Some(first)) = (global, scope.instance, parts.first()) {
             if let Some(c) = self.instances[inst].classes.get(first).copied() {
-                return self.lib.resolve_members(c, &parts[1..], 0);
+                return self
+                    .lib
+                    .resolve_members_from(c, &parts[1..], 0, Some(scope.class));
             }
         }
         if global {
-            self.lib.lookup_in(None, true, parts, 0)
+            self.lib
+                .lookup_in_from(None, true, parts, 0, Some(scope.class))
         } else {
             self.lib.lookup_in(Some(scope.class), false, parts, 0)
         }
@@ -2051,6 +2123,24 @@ pub(crate) fn indices(dims: &[usize]) -> Vec<Vec<usize>> {
         out = next;
     }
     out
+}
+
+/// A redeclaration keeps the visibility of the element it replaces (spec 7.3.3).
+fn visibility_changed(name: &ast::Ident, was_protected: bool, original: Span) -> Diagnostic {
+    let (was, now) = if was_protected {
+        ("protected", "public")
+    } else {
+        ("public", "protected")
+    };
+    Diagnostic::new(
+        Code::InvalidUse,
+        format!("`{}` is {was} but redeclared as {now}", name.name),
+    )
+    .at(name.span)
+    .also(original, format!("declared {was} here"))
+    .with_help(format!(
+        "write the redeclaration in a {was} section, as the original declaration (spec 7.3.3)"
+    ))
 }
 
 /// Only an element declared `replaceable` may be redeclared (spec 7.3).
