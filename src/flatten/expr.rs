@@ -393,6 +393,7 @@ impl<'a> Flattener<'a> {
                 return Ok(Val::S(v.to_expr()));
             }
             if n == "time" {
+                self.check_time_allowed(scope, r.span)?;
                 return Ok(Val::S(Expr::Time));
             }
         }
@@ -704,6 +705,36 @@ impl<'a> Flattener<'a> {
             }
         }
         d
+    }
+
+    /// `time` is not available in a function, record or connector (spec 3.6.7).
+    fn check_time_allowed(&self, scope: Scope, at: Span) -> Result<(), Diagnostic> {
+        let def = &self.lib.get(scope.class).def;
+        if !matches!(
+            def.kind,
+            ast::ClassKind::Function
+                | ast::ClassKind::OperatorFunction
+                | ast::ClassKind::Record
+                | ast::ClassKind::OperatorRecord
+                | ast::ClassKind::Connector
+                | ast::ClassKind::ExpandableConnector
+        ) {
+            return Ok(());
+        }
+        Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "`time` cannot be used in the {} `{}`",
+                def.kind.keyword(),
+                def.name.name
+            ),
+        )
+        .at(at)
+        .with_help(if matches!(def.kind, ast::ClassKind::Function | ast::ClassKind::OperatorFunction) {
+            "pass the time as an input of the function (spec 3.6.7)"
+        } else {
+            "bind the element to `time` where the component is declared, in a model (spec 3.6.7)"
+        }))
     }
 
     /// `a.x` with `x` protected in `a`'s class: not accessible by dot notation (spec 4.1).

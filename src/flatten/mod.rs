@@ -516,6 +516,12 @@ impl<'a> Flattener<'a> {
                         .lookup_class_in(class, &ext.base, 0)
                         .map_err(|d| d.at(ext.base.span))?;
                     let base_def = self.lib.get(base).def.clone();
+                    restrictions::check_inherited_classes(
+                        &def,
+                        &base_def,
+                        &ext.base.dotted(),
+                        &self.lib.sources,
+                    )?;
                     restrictions::check_extends(
                         &def,
                         &base_def,
@@ -536,6 +542,16 @@ impl<'a> Flattener<'a> {
                     }
                 }
                 Element::Component(c) => {
+                    restrictions::check_reserved_name(&c.name, "component")?;
+                    if let Some(other) = def.nested_classes().find(|n| n.name.name == c.name.name) {
+                        return Err(Diagnostic::new(
+                            Code::Duplicate,
+                            format!("`{}` is declared both as a component and as a class", c.name.name),
+                        )
+                        .at(c.name.span)
+                        .also(other.name.span, "the class")
+                        .with_help("rename the component or the class: one class cannot hold two elements of the same name (spec 4.2)"));
+                    }
                     let own = match &c.modification {
                         Some(md) => Mod::from_ast(md, scope)?,
                         None => Mod::default(),
@@ -1081,6 +1097,7 @@ impl<'a> Flattener<'a> {
             class: decl.class,
         };
         let ty = self.resolve_type(type_scope, &comp.type_spec)?;
+        self.check_component_type(&comp, &ty)?;
         let mut dims = Vec::new();
         let given = self
             .argument_sizes
@@ -1363,6 +1380,7 @@ impl<'a> Flattener<'a> {
                     }
                 }
                 ClassBody::Enumeration(e) => {
+                    restrictions::check_enumeration(e)?;
                     info.base = TypeBase::Scalar(ScalarType::Integer);
                     info.enumeration =
                         Some(e.literals.iter().map(|(l, _)| l.name.clone()).collect());

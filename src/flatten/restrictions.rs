@@ -140,6 +140,7 @@ fn enclosed_operator_record(def: &ClassDef) -> Option<&ClassDef> {
 /// have no equations, algorithms or protected elements, and their elements no prefixes
 /// that only make sense in models; packages hold classes and constants only.
 pub(crate) fn check_class(def: &ClassDef) -> Result<(), Diagnostic> {
+    check_reserved_name(&def.name, "class")?;
     let ClassBody::Long(l) = &def.body else {
         return Ok(());
     };
@@ -334,4 +335,220 @@ impl super::Flattener<'_> {
         }
         Ok(())
     }
+}
+
+/// The names of the predefined types, which no class or component may take (spec 4.8).
+const RESERVED: &[&str] = &["Real", "Integer", "Boolean", "String"];
+
+/// A class or component named like a predefined type (spec 4.8).
+pub(crate) fn check_reserved_name(name: &ast::Ident, what: &str) -> Result<(), Diagnostic> {
+    if RESERVED.contains(&name.name.as_str()) {
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "`{}` is a predefined type and cannot be the name of a {what}",
+                name.name
+            ),
+        )
+        .at(name.span)
+        .with_help("the names Real, Integer, Boolean and String are reserved (spec 4.8); choose another name"));
+    }
+    Ok(())
+}
+
+/// The literals of an enumeration: distinct, and none named like an attribute of the
+/// type (spec 4.9.5).
+pub(crate) fn check_enumeration(e: &ast::Enumeration) -> Result<(), Diagnostic> {
+    for (i, (lit, _)) in e.literals.iter().enumerate() {
+        if let Some((first, _)) = e.literals[..i].iter().find(|(l, _)| l.name == lit.name) {
+            return Err(Diagnostic::new(
+                Code::Duplicate,
+                format!("the enumeration literal `{}` is declared twice", lit.name),
+            )
+            .at(lit.span)
+            .also(first.span, "first declared here")
+            .with_help("give each literal of an enumeration its own name"));
+        }
+        if ["quantity", "min", "max", "start", "fixed"].contains(&lit.name.as_str()) {
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!(
+                    "`{}` is an attribute of enumeration types and cannot be a literal",
+                    lit.name
+                ),
+            )
+            .at(lit.span)
+            .with_help("the names quantity, min, max, start and fixed are reserved in an enumeration (spec 4.9.5); rename the literal"));
+        }
+    }
+    Ok(())
+}
+
+impl super::Flattener<'_> {
+    /// The prefixes of a component must suit its type (spec 4.4.2.2) and its class must
+    /// not be partial (spec 4.7).
+    pub(crate) fn check_component_type(
+        &mut self,
+        comp: &ast::Component,
+        ty: &super::TypeInfo,
+    ) -> Result<(), Diagnostic> {
+        let tp = &comp.type_prefixes;
+        let type_name = comp.type_spec.name.dotted();
+        match ty.base {
+            super::TypeBase::Scalar(st) => {
+                if tp.flow && st != crate::flat::ScalarType::Real {
+                    return Err(Diagnostic::new(
+                        Code::InvalidUse,
+                        format!("`flow` needs a Real variable, but `{}` is of type `{type_name}`", comp.name.name),
+                    )
+                    .at(comp.span)
+                    .with_help("declare the flow variable as a Real (or a type derived from Real), or drop `flow` (spec 4.4.2.2)"));
+                }
+            }
+            super::TypeBase::Class(c, kind) => {
+                let def = self.lib.get(c).def.clone();
+                if def.partial {
+                    return Err(Diagnostic::new(
+                        Code::InvalidUse,
+                        format!("`{type_name}` is partial and cannot be instantiated as `{}`", comp.name.name),
+                    )
+                    .at(comp.type_spec.span)
+                    .also(def.name.span, "declared partial here")
+                    .with_help("use a class that extends it and completes it, or redeclare the component with one (spec 4.7)"));
+                }
+                let causality = if tp.causality != Causality::None {
+                    tp.causality
+                } else {
+                    ty.causality
+                };
+                if matches!(kind, ClassKind::Model | ClassKind::Block) {
+                    let prefix = if tp.flow {
+                        Some("flow")
+                    } else if tp.stream {
+                        Some("stream")
+                    } else if causality == Causality::Input {
+                        Some("input")
+                    } else if causality == Causality::Output {
+                        Some("output")
+                    } else if tp.variability != Variability::Continuous {
+                        Some(tp.variability.keyword())
+                    } else {
+                        None
+                    };
+                    if let Some(prefix) = prefix {
+                        return Err(Diagnostic::new(
+                            Code::InvalidUse,
+                            format!(
+                                "`{prefix}` cannot be applied to `{}`, a component of the {} `{type_name}`",
+                                comp.name.name,
+                                kind.keyword()
+                            ),
+                        )
+                        .at(comp.span)
+                        .with_help(format!("drop `{prefix}`: it applies to variables, records and connectors, not to {}s (spec 4.4.2.2)", kind.keyword())));
+                    }
+                    return Ok(());
+                }
+                let (flows, directed) = self.element_prefixes(c, 0);
+                if tp.flow {
+                    if let Some(at) = flows {
+                        return Err(Diagnostic::new(
+                            Code::InvalidUse,
+                            format!("`{}` is declared `flow`, but `{type_name}` already has flow or stream elements", comp.name.name),
+                        )
+                        .at(comp.span)
+                        .also(at, "declared here")
+                        .with_help("drop `flow` from the component, or from the elements (spec 4.4.2.2)"));
+                    }
+                }
+                if causality != Causality::None {
+                    if let Some(at) = directed {
+                        let prefix = if causality == Causality::Input {
+                            "input"
+                        } else {
+                            "output"
+                        };
+                        return Err(Diagnostic::new(
+                            Code::InvalidUse,
+                            format!("`{}` is `{prefix}`, but `{type_name}` has elements that are already input or output", comp.name.name),
+                        )
+                        .at(comp.span)
+                        .also(at, "declared here")
+                        .with_help(format!("drop `{prefix}` from the component, or the input/output prefixes from the elements (spec 4.4.2.2)")));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The first element of class `c` (own or inherited) declared flow/stream, and the
+    /// first declared input/output.
+    fn element_prefixes(
+        &mut self,
+        c: crate::library::ClassId,
+        depth: usize,
+    ) -> (Option<Span>, Option<Span>) {
+        let mut flows = None;
+        let mut directed = None;
+        if depth > 16 {
+            return (flows, directed);
+        }
+        let def = self.lib.get(c).def.clone();
+        for (_, e) in def.elements() {
+            if let Element::Component(x) = e {
+                if flows.is_none() && (x.type_prefixes.flow || x.type_prefixes.stream) {
+                    flows = Some(x.span);
+                }
+                if directed.is_none() && x.type_prefixes.causality != Causality::None {
+                    directed = Some(x.span);
+                }
+            }
+        }
+        for b in self.lib.extends_bases(c, 0).iter() {
+            let (f, d) = self.element_prefixes(*b, depth + 1);
+            flows = flows.or(f);
+            directed = directed.or(d);
+        }
+        (flows, directed)
+    }
+}
+
+/// A class that `def` inherits from `base` and one `def` declares itself under the same
+/// name must be the same class (spec 7.1: inherited elements of one name are identical).
+pub(crate) fn check_inherited_classes(
+    def: &ClassDef,
+    base: &ClassDef,
+    base_name: &str,
+    sources: &crate::diagnostics::SourceMap,
+) -> Result<(), Diagnostic> {
+    // Two declarations are the same class when their text is (up to white space).
+    let text = |c: &ClassDef| -> String {
+        sources
+            .snippet(c.span)
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    for inherited in base.nested_classes() {
+        let clash = def.nested_classes().find(|own| {
+            own.name.name == inherited.name.name
+                && !own.prefixes.redeclare
+                && own.span != inherited.span
+                && text(own) != text(inherited)
+        });
+        if let Some(own) = clash {
+            return Err(Diagnostic::new(
+                Code::Duplicate,
+                format!(
+                    "`{}` is declared here and also inherited from `{base_name}` as a different class",
+                    own.name.name
+                ),
+            )
+            .at(own.name.span)
+            .also(inherited.name.span, "the inherited class")
+            .with_help("rename one of them, or redeclare the inherited class (`redeclare model ...`) if it is replaceable (spec 7.1)"));
+        }
+    }
+    Ok(())
 }

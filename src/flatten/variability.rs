@@ -14,6 +14,8 @@ enum Varying {
     Input(VarId),
     Discrete(VarId),
     Continuous(VarId),
+    /// A parameter, in the binding of a constant.
+    Parameter(VarId),
 }
 
 impl<'a> Flattener<'a> {
@@ -33,7 +35,8 @@ impl<'a> Flattener<'a> {
             let Some(binding) = &var.binding else {
                 continue;
             };
-            let Some(cause) = self.first_varying(binding) else {
+            let constant = var.variability == Variability::Constant;
+            let Some(cause) = self.first_varying(binding, constant) else {
                 continue;
             };
             let d = self.varying_binding(v, binding, cause);
@@ -41,7 +44,7 @@ impl<'a> Flattener<'a> {
         }
     }
 
-    fn first_varying(&self, e: &Expr) -> Option<Varying> {
+    fn first_varying(&self, e: &Expr, constant: bool) -> Option<Varying> {
         let mut found = None;
         walk(e, &mut |x| {
             if found.is_some() {
@@ -52,6 +55,7 @@ impl<'a> Flattener<'a> {
                 Expr::Var(w) if !self.meta[*w].hidden => {
                     let var = &self.model.variables[*w];
                     match var.variability {
+                        Variability::Parameter if constant => Some(Varying::Parameter(*w)),
                         Variability::Parameter | Variability::Constant => None,
                         _ if var.top_level_input
                             || var.causality == crate::flat::Causality::Input =>
@@ -85,19 +89,35 @@ impl<'a> Flattener<'a> {
                 format!("`{}`, a discrete variable that changes at events", name(w))
             }
             Varying::Continuous(w) => format!("the variable `{}`", name(w)),
+            Varying::Parameter(w) => format!("the parameter `{}`", name(w)),
         };
         let text = self.model.show(binding);
         let mut d = Diagnostic::new(
             Code::NotConstant,
-            format!(
-                "{kind} `{}` is bound to `{text}`, which depends on {what}: a {kind} keeps one value for the whole run",
-                var.name
-            ),
+            match cause {
+                Varying::Parameter(_) => format!(
+                    "constant `{}` is bound to `{text}`, which depends on {what}: a constant's binding may use only constants and literals",
+                    var.name
+                ),
+                _ => format!(
+                    "{kind} `{}` is bound to `{text}`, which depends on {what}: a {kind} keeps one value for the whole run",
+                    var.name
+                ),
+            },
         )
         .at(var.spans.binding.unwrap_or(var.span))
-        .label(format!("this value changes during the run, `{}` cannot", var.name));
+        .label(match cause {
+            Varying::Parameter(_) => "a parameter can be changed before the run, a constant cannot".to_string(),
+            _ => format!("this value changes during the run, `{}` cannot", var.name),
+        });
         if var.spans.binding.is_some_and(|s| s != var.span) {
             d = d.also(var.span, "declared here");
+        }
+        if matches!(cause, Varying::Parameter(_)) {
+            return d.with_help(format!(
+                "bind the constant `{}` to constants and literals only, or declare it `parameter` (spec 3.8.1)",
+                var.name
+            ));
         }
         d.with_help(format!(
             "bind `{}` to parameters and constants only, or drop the `{kind}` prefix so that `{} = {text}` becomes an equation",
