@@ -94,6 +94,15 @@ impl<'a> Flattener<'a> {
             )
             .at(func.span));
         }
+        if def.partial {
+            return Err(Diagnostic::new(
+                Code::InvalidUse,
+                format!("`{}` is a partial function and cannot be called", name.dotted()),
+            )
+            .at(func.span)
+            .also(def.name.span, "declared partial here")
+            .with_help("call a function that extends it and completes it, or redeclare it with one (spec 12.2)"));
+        }
         let full = self.lib.get(class).full_name.clone();
         if !args.iterators.is_empty() {
             return Err(super::unsupported(

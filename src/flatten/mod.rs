@@ -624,6 +624,15 @@ impl<'a> Flattener<'a> {
                     );
                 }
                 Element::Class(def) if def.prefixes.redeclare => {
+                    let bases = self.lib.extends_bases(class, 0);
+                    for b in bases.iter() {
+                        if let Some(o) = self.lib.member_class(*b, &def.name.name, 0) {
+                            let od = self.lib.get(o).def.clone();
+                            if od.prefixes.final_ {
+                                return Err(final_redeclared(&od.name, def.name.span));
+                            }
+                        }
+                    }
                     // `redeclare model M = ...` in a class body: inherited elements that
                     // name `M` see this class.
                     if let Some(c) = self.lib.local_class(class, &def.name.name) {
@@ -777,6 +786,9 @@ impl<'a> Flattener<'a> {
             .at(def.name.span));
         };
         let original_def = self.lib.get(original).def.clone();
+        if original_def.prefixes.final_ {
+            return Err(final_redeclared(&original_def.name, def.name.span));
+        }
         if !original_def.prefixes.replaceable {
             return Err(Diagnostic::new(
                 Code::InvalidUse,
@@ -2143,6 +2155,20 @@ pub(crate) fn indices(dims: &[usize]) -> Vec<Vec<usize>> {
     out
 }
 
+/// A `final` element cannot be redeclared (spec 7.3.3).
+fn final_redeclared(original: &ast::Ident, at: Span) -> Diagnostic {
+    Diagnostic::new(
+        Code::InvalidUse,
+        format!("`{}` is final and cannot be redeclared", original.name),
+    )
+    .at(at)
+    .also(original.span, "declared final here")
+    .with_help(format!(
+        "remove `final` from the declaration of `{}`, or do not redeclare it (spec 7.3.3)",
+        original.name
+    ))
+}
+
 /// A redeclaration keeps the visibility of the element it replaces (spec 7.3.3).
 fn visibility_changed(name: &ast::Ident, was_protected: bool, original: Span) -> Diagnostic {
     let (was, now) = if was_protected {
@@ -2163,6 +2189,22 @@ fn visibility_changed(name: &ast::Ident, was_protected: bool, original: Span) ->
 
 /// Only an element declared `replaceable` may be redeclared (spec 7.3).
 fn check_replaceable(original: &ast::Component, at: Span) -> Result<(), Diagnostic> {
+    if original.prefixes.final_ {
+        return Err(final_redeclared(&original.name, at));
+    }
+    if original.prefixes.replaceable && original.type_prefixes.variability == Variability::Constant
+    {
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "`{}` is a constant and cannot be redeclared",
+                original.name.name
+            ),
+        )
+        .at(at)
+        .also(original.name.span, "declared constant here")
+        .with_help("give the constant its value with a modifier instead, or declare it a replaceable parameter (spec 7.3.3)"));
+    }
     if original.prefixes.replaceable {
         return Ok(());
     }

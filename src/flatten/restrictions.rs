@@ -145,6 +145,9 @@ pub(crate) fn check_class(def: &ClassDef) -> Result<(), Diagnostic> {
         return Ok(());
     };
     let kind = def.kind;
+    if matches!(kind, ClassKind::Function | ClassKind::OperatorFunction) {
+        return check_function(def, &l.sections);
+    }
     let what = match kind {
         ClassKind::Record | ClassKind::OperatorRecord => "a record",
         ClassKind::Connector | ClassKind::ExpandableConnector => "a connector",
@@ -548,6 +551,133 @@ pub(crate) fn check_inherited_classes(
             .at(own.name.span)
             .also(inherited.name.span, "the inherited class")
             .with_help("rename one of them, or redeclare the inherited class (`redeclare model ...`) if it is replaceable (spec 7.1)"));
+        }
+    }
+    Ok(())
+}
+
+/// A function (spec 12.2): public components are inputs or outputs, at most one
+/// algorithm section, no equations or initial algorithms, and inputs are never assigned.
+fn check_function(def: &ClassDef, sections: &[Section]) -> Result<(), Diagnostic> {
+    let name = &def.name.name;
+    let mut algorithms = 0;
+    let mut inputs: Vec<&str> = Vec::new();
+    for s in sections {
+        match s {
+            Section::Equations { span, .. } => {
+                return Err(Diagnostic::new(
+                    Code::InvalidUse,
+                    format!(
+                        "a function cannot have equations, but `{name}` has an equation section"
+                    ),
+                )
+                .at(*span)
+                .with_help(
+                    "write the body as an algorithm section with assignments `:=` (spec 12.2)",
+                ));
+            }
+            Section::Algorithm {
+                initial: true,
+                span,
+                ..
+            } => {
+                return Err(Diagnostic::new(
+                    Code::InvalidUse,
+                    format!("a function cannot have an initial algorithm, but `{name}` has one"),
+                )
+                .at(*span)
+                .with_help(
+                    "move the statements into the function's algorithm section (spec 12.2)",
+                ));
+            }
+            Section::Algorithm { span, .. } => {
+                algorithms += 1;
+                if algorithms > 1 {
+                    return Err(Diagnostic::new(
+                        Code::InvalidUse,
+                        format!(
+                            "a function has at most one algorithm section, but `{name}` has more"
+                        ),
+                    )
+                    .at(*span)
+                    .with_help("join the statements into one algorithm section (spec 12.2)"));
+                }
+            }
+            Section::Elements {
+                protected,
+                elements,
+            } => {
+                for e in elements {
+                    let Element::Component(c) = e else { continue };
+                    match c.type_prefixes.causality {
+                        Causality::Input => inputs.push(c.name.name.as_str()),
+                        Causality::Output => {}
+                        Causality::None if !*protected => {
+                            return Err(Diagnostic::new(
+                                Code::InvalidUse,
+                                format!(
+                                    "`{}` is a public element of the function `{name}` but neither input nor output",
+                                    c.name.name
+                                ),
+                            )
+                            .at(c.name.span)
+                            .with_help("declare it `input` or `output`, or move it to a protected section as a local variable (spec 12.2)"));
+                        }
+                        Causality::None => {}
+                    }
+                }
+            }
+            Section::External(_) => {}
+        }
+    }
+    for s in sections {
+        if let Section::Algorithm { statements, .. } = s {
+            assigned_input(statements, &inputs)?;
+        }
+    }
+    Ok(())
+}
+
+fn assigned_input(statements: &[ast::Statement], inputs: &[&str]) -> Result<(), Diagnostic> {
+    use ast::StatementKind as K;
+    for st in statements {
+        match &st.kind {
+            K::Assign { target, .. } => {
+                let targets: Vec<&ast::Expr> = match &target.kind {
+                    ast::ExprKind::Tuple(items) => items.iter().flatten().collect(),
+                    _ => vec![target],
+                };
+                for t in targets {
+                    if let ast::ExprKind::Ref(r) = &t.kind {
+                        if let Some(first) = r.parts.first() {
+                            if !r.global && inputs.contains(&first.ident.name.as_str()) {
+                                return Err(Diagnostic::new(
+                                    Code::InvalidUse,
+                                    format!("`{}` is an input of the function and cannot be assigned", first.ident.name),
+                                )
+                                .at(t.span)
+                                .with_help("assign a protected local variable initialised from the input instead (spec 12.2)"));
+                            }
+                        }
+                    }
+                }
+            }
+            K::If {
+                branches,
+                otherwise,
+            } => {
+                for (_, b) in branches {
+                    assigned_input(b, inputs)?;
+                }
+                assigned_input(otherwise, inputs)?;
+            }
+            K::When { branches } => {
+                for (_, b) in branches {
+                    assigned_input(b, inputs)?;
+                }
+            }
+            K::For { body, .. } | K::While { body, .. } => assigned_input(body, inputs)?,
+            _ => {}
         }
     }
     Ok(())
