@@ -17,6 +17,7 @@ mod expr;
 mod function;
 mod implicit_range;
 mod modifier;
+mod restrictions;
 mod unconnected;
 mod variability;
 
@@ -116,6 +117,10 @@ pub(crate) struct Instance {
     /// Names of its `inner` elements already instantiated (their slots no longer hold the
     /// declaration).
     pub inners: std::collections::HashSet<String>,
+    /// The kind of the class it instantiates (`block`, `model`, ...), once filled.
+    pub class_kind: Option<ClassKind>,
+    /// Names of its protected elements (spec 4.1: not accessible by dot notation).
+    pub protected: std::collections::HashSet<String>,
 }
 
 /// Per-variable facts the flattener needs beyond [`flat::Variable`].
@@ -358,6 +363,8 @@ impl<'a> Flattener<'a> {
             decl: Span::default(),
             classes: HashMap::new(),
             inners: std::collections::HashSet::new(),
+            class_kind: None,
+            protected: std::collections::HashSet::new(),
         });
         self.instances.len() - 1
     }
@@ -372,7 +379,24 @@ impl<'a> Flattener<'a> {
         let mut decls: IndexMap<String, Decl> = IndexMap::new();
         let mut sections = Vec::new();
         let mut stack = Vec::new();
-        self.collect(inst, class, m, &mut stack, &mut decls, &mut sections)?;
+        // The modifier of a component (not of the simulated model itself, whose only
+        // modifiers are `--param` overrides) comes from outside the class.
+        let outside = self.instances[inst].parent.is_some();
+        self.collect(
+            inst,
+            class,
+            m,
+            outside,
+            &mut stack,
+            &mut decls,
+            &mut sections,
+        )?;
+        let protected = decls
+            .iter()
+            .filter(|(_, d)| d.protected)
+            .map(|(k, _)| k.clone())
+            .collect();
+        let class_kind = self.lib.get(class).def.kind;
         let slots = decls
             .into_iter()
             .map(|(k, d)| (k, Slot::Pending(Rc::new(d))))
@@ -380,6 +404,8 @@ impl<'a> Flattener<'a> {
         let i = &mut self.instances[inst];
         i.slots = slots;
         i.sections = sections;
+        i.protected = protected;
+        i.class_kind = Some(class_kind);
         Ok(())
     }
 
@@ -400,11 +426,14 @@ impl<'a> Flattener<'a> {
     }
 
     /// Gather declarations (own and inherited) with merged modifiers, and the sections.
+    #[allow(clippy::too_many_arguments)]
     fn collect(
         &mut self,
         inst: InstanceId,
         class: ClassId,
         m: &Mod,
+        // `m` is a component's modifier (written outside the class), not an extends one.
+        outside: bool,
         stack: &mut Vec<ClassId>,
         decls: &mut IndexMap<String, Decl>,
         sections: &mut Vec<Sections>,
@@ -426,6 +455,13 @@ impl<'a> Flattener<'a> {
             ClassBody::Short(s) => {
                 let parent = self.lib.get(class).parent.unwrap_or(class);
                 let base = self.lib.lookup_class_in(parent, &s.base.name, 0)?;
+                let base_def = self.lib.get(base).def.clone();
+                restrictions::check_extends(
+                    &def,
+                    &base_def,
+                    &s.base.name.dotted(),
+                    s.base.name.span,
+                )?;
                 let own = match &s.modification {
                     Some(args) => Mod::from_args(
                         args,
@@ -437,7 +473,7 @@ impl<'a> Flattener<'a> {
                     None => Mod::default(),
                 };
                 let merged = modifier::merge(m, &own, &def.name.name)?;
-                let r = self.collect(inst, base, &merged, stack, decls, sections);
+                let r = self.collect(inst, base, &merged, outside, stack, decls, sections);
                 stack.pop();
                 return r;
             }
@@ -450,6 +486,7 @@ impl<'a> Flattener<'a> {
                 return Err(unsupported(what, def.span));
             }
         }
+        restrictions::check_class(&def)?;
         if let ClassBody::Long(l) = &def.body {
             if let Some((name, _)) = &l.extends_base {
                 stack.pop();
@@ -480,25 +517,24 @@ impl<'a> Flattener<'a> {
                         .lookup_class_in(class, &ext.base, 0)
                         .map_err(|d| d.at(ext.base.span))?;
                     let base_def = self.lib.get(base).def.clone();
-                    if matches!(base_def.kind, ClassKind::Package)
-                        && !matches!(def.kind, ClassKind::Package)
-                    {
-                        return Err(Diagnostic::new(
-                            Code::InvalidUse,
-                            format!(
-                                "a {} cannot extend the package `{}`",
-                                def.kind.keyword(),
-                                ext.base.dotted()
-                            ),
-                        )
-                        .at(ext.base.span));
-                    }
+                    restrictions::check_inherited_classes(
+                        &def,
+                        &base_def,
+                        &ext.base.dotted(),
+                        &self.lib.sources,
+                    )?;
+                    restrictions::check_extends(
+                        &def,
+                        &base_def,
+                        &ext.base.dotted(),
+                        ext.base.span,
+                    )?;
                     let em = match &ext.modification {
                         Some(args) => Mod::from_args(args, scope)?,
                         None => Mod::default(),
                     };
                     let before = decls.len();
-                    self.collect(inst, base, &em, stack, decls, sections)?;
+                    self.collect(inst, base, &em, false, stack, decls, sections)?;
                     // Inherited elements are protected when the extends clause is.
                     if protected {
                         for (_, d) in decls.iter_mut().skip(before) {
@@ -507,6 +543,16 @@ impl<'a> Flattener<'a> {
                     }
                 }
                 Element::Component(c) => {
+                    restrictions::check_reserved_name(&c.name, "component")?;
+                    if let Some(other) = def.nested_classes().find(|n| n.name.name == c.name.name) {
+                        return Err(Diagnostic::new(
+                            Code::Duplicate,
+                            format!("`{}` is declared both as a component and as a class", c.name.name),
+                        )
+                        .at(c.name.span)
+                        .also(other.name.span, "the class")
+                        .with_help("rename the component or the class: one class cannot hold two elements of the same name (spec 4.2)"));
+                    }
                     let own = match &c.modification {
                         Some(md) => Mod::from_ast(md, scope)?,
                         None => Mod::default(),
@@ -520,6 +566,13 @@ impl<'a> Flattener<'a> {
                         if c.prefixes.redeclare {
                             // `redeclare T x` in a class body replaces the inherited `x`.
                             check_replaceable(&prev.comp, c.span)?;
+                            if prev.protected != protected {
+                                return Err(visibility_changed(
+                                    &c.name,
+                                    prev.protected,
+                                    prev.comp.name.span,
+                                ));
+                            }
                             let mut comp = c.clone();
                             comp.condition = comp.condition.or_else(|| prev.comp.condition.clone());
                             let protected = prev.protected;
@@ -572,6 +625,15 @@ impl<'a> Flattener<'a> {
                     );
                 }
                 Element::Class(def) if def.prefixes.redeclare => {
+                    let bases = self.lib.extends_bases(class, 0);
+                    for b in bases.iter() {
+                        if let Some(o) = self.lib.member_class(*b, &def.name.name, 0) {
+                            let od = self.lib.get(o).def.clone();
+                            if od.prefixes.final_ {
+                                return Err(final_redeclared(&od.name, def.name.span));
+                            }
+                        }
+                    }
                     // `redeclare model M = ...` in a class body: inherited elements that
                     // name `M` see this class.
                     if let Some(c) = self.lib.local_class(class, &def.name.name) {
@@ -617,6 +679,25 @@ impl<'a> Flattener<'a> {
                         }),
                         None => None,
                     };
+                    if outside {
+                        if let Some((_, d)) = decls.get_index(i).filter(|(_, d)| d.protected) {
+                            let full = self.lib.get(class).full_name.clone();
+                            let verb = if redeclared.is_some() {
+                                "redeclared"
+                            } else {
+                                "modified"
+                            };
+                            return Err(Diagnostic::new(
+                                Code::InvalidUse,
+                                format!("`{name}` is protected in `{full}` and cannot be {verb} from outside it"),
+                            )
+                            .at(child.span.unwrap_or(d.comp.name.span))
+                            .also(d.comp.name.span, "declared protected here")
+                            .with_help(format!(
+                                "a protected element may only be modified in an `extends` clause or in its own declaration (spec 4.1); make `{name}` public, or modify it where `{full}` is extended"
+                            )));
+                        }
+                    }
                     if let Some((_, d)) = decls.get_index_mut(i) {
                         let base = constraining_mod.as_ref().unwrap_or(&d.modifier);
                         d.modifier = modifier::merge(child, base, name)?;
@@ -632,6 +713,9 @@ impl<'a> Flattener<'a> {
                 }
                 None if matches!(child.redeclare.as_deref(), Some(Redeclared::Class { .. })) => {
                     if let Some(Redeclared::Class { def, scope }) = child.redeclare.as_deref() {
+                        if outside {
+                            self.check_class_redeclare_visible(class, def)?;
+                        }
                         self.redeclare_class(inst, class, def, *scope)?;
                     }
                 }
@@ -657,6 +741,32 @@ impl<'a> Flattener<'a> {
         Ok(())
     }
 
+    /// A protected class is not redeclared from outside its class (spec 4.1).
+    fn check_class_redeclare_visible(
+        &mut self,
+        class: ClassId,
+        def: &ast::ClassDef,
+    ) -> Result<(), Diagnostic> {
+        let name = &def.name.name;
+        let Some(original) = self.lib.member_class(class, name, 0) else {
+            return Ok(());
+        };
+        if !self.lib.get(original).protected {
+            return Ok(());
+        }
+        let full = self.lib.get(class).full_name.clone();
+        let at = self.lib.get(original).def.name.span;
+        Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!("the class `{name}` is protected in `{full}` and cannot be redeclared from outside it"),
+        )
+        .at(def.name.span)
+        .also(at, "declared protected here")
+        .with_help(format!(
+            "redeclare it in an `extends` clause of `{full}` instead, or make it public (spec 4.1)"
+        )))
+    }
+
     /// `redeclare model M = B(...)` in a modifier of `inst` (whose class is `class`): `M`
     /// stands for the new class inside `inst`. A plain alias resolves to its base; a
     /// definition with modifiers becomes a class of its own, scoped where it was written.
@@ -677,6 +787,9 @@ impl<'a> Flattener<'a> {
             .at(def.name.span));
         };
         let original_def = self.lib.get(original).def.clone();
+        if original_def.prefixes.final_ {
+            return Err(final_redeclared(&original_def.name, def.name.span));
+        }
         if !original_def.prefixes.replaceable {
             return Err(Diagnostic::new(
                 Code::InvalidUse,
@@ -899,11 +1012,14 @@ impl<'a> Flattener<'a> {
     ) -> Result<Found, Diagnostic> {
         if let (false, Some(inst), Some(first)) = (global, scope.instance, parts.first()) {
             if let Some(c) = self.instances[inst].classes.get(first).copied() {
-                return self.lib.resolve_members(c, &parts[1..], 0);
+                return self
+                    .lib
+                    .resolve_members_from(c, &parts[1..], 0, Some(scope.class));
             }
         }
         if global {
-            self.lib.lookup_in(None, true, parts, 0)
+            self.lib
+                .lookup_in_from(None, true, parts, 0, Some(scope.class))
         } else {
             self.lib.lookup_in(Some(scope.class), false, parts, 0)
         }
@@ -994,6 +1110,7 @@ impl<'a> Flattener<'a> {
             class: decl.class,
         };
         let ty = self.resolve_type(type_scope, &comp.type_spec)?;
+        self.check_component_type(&comp, &ty)?;
         let mut dims = Vec::new();
         let given = self
             .argument_sizes
@@ -1082,6 +1199,12 @@ impl<'a> Flattener<'a> {
             }
         }?;
         if let Some(n) = &node {
+            if ty.connector
+                && !decl.protected
+                && self.instances[inst].class_kind == Some(ClassKind::Block)
+            {
+                self.check_block_connector(inst, &comp.name.name, n, comp.name.span)?;
+            }
             self.record_connector(inst, &info, &comp, connector_class, n);
         }
         Ok(node)
@@ -1270,6 +1393,7 @@ impl<'a> Flattener<'a> {
                     }
                 }
                 ClassBody::Enumeration(e) => {
+                    restrictions::check_enumeration(e)?;
                     info.base = TypeBase::Scalar(ScalarType::Integer);
                     info.enumeration =
                         Some(e.literals.iter().map(|(l, _)| l.name.clone()).collect());
@@ -2032,8 +2156,56 @@ pub(crate) fn indices(dims: &[usize]) -> Vec<Vec<usize>> {
     out
 }
 
+/// A `final` element cannot be redeclared (spec 7.3.3).
+fn final_redeclared(original: &ast::Ident, at: Span) -> Diagnostic {
+    Diagnostic::new(
+        Code::InvalidUse,
+        format!("`{}` is final and cannot be redeclared", original.name),
+    )
+    .at(at)
+    .also(original.span, "declared final here")
+    .with_help(format!(
+        "remove `final` from the declaration of `{}`, or do not redeclare it (spec 7.3.3)",
+        original.name
+    ))
+}
+
+/// A redeclaration keeps the visibility of the element it replaces (spec 7.3.3).
+fn visibility_changed(name: &ast::Ident, was_protected: bool, original: Span) -> Diagnostic {
+    let (was, now) = if was_protected {
+        ("protected", "public")
+    } else {
+        ("public", "protected")
+    };
+    Diagnostic::new(
+        Code::InvalidUse,
+        format!("`{}` is {was} but redeclared as {now}", name.name),
+    )
+    .at(name.span)
+    .also(original, format!("declared {was} here"))
+    .with_help(format!(
+        "write the redeclaration in a {was} section, as the original declaration (spec 7.3.3)"
+    ))
+}
+
 /// Only an element declared `replaceable` may be redeclared (spec 7.3).
 fn check_replaceable(original: &ast::Component, at: Span) -> Result<(), Diagnostic> {
+    if original.prefixes.final_ {
+        return Err(final_redeclared(&original.name, at));
+    }
+    if original.prefixes.replaceable && original.type_prefixes.variability == Variability::Constant
+    {
+        return Err(Diagnostic::new(
+            Code::InvalidUse,
+            format!(
+                "`{}` is a constant and cannot be redeclared",
+                original.name.name
+            ),
+        )
+        .at(at)
+        .also(original.name.span, "declared constant here")
+        .with_help("give the constant its value with a modifier instead, or declare it a replaceable parameter (spec 7.3.3)"));
+    }
     if original.prefixes.replaceable {
         return Ok(());
     }
