@@ -5,6 +5,7 @@ use crate::diagnostics::{Code, Diagnostic, Span};
 use crate::flat::{Builtin, Expr, Value};
 
 use super::expr::{map_builtin, show_dims, stack, Val};
+use super::function::function_name;
 use super::{Flattener, Scope};
 
 type Iters = [(String, Value)];
@@ -77,11 +78,7 @@ impl<'a> Flattener<'a> {
         func: &ast::ComponentRef,
         scope: Scope,
     ) -> Option<ast::External> {
-        let name = ast::Name {
-            global: func.global,
-            parts: func.parts.iter().map(|p| p.ident.clone()).collect(),
-            span: func.span,
-        };
+        let name = function_name(func);
         let class = self.lookup_class_scoped(scope, &name).ok()?;
         let def = self.lib.get(class).def.clone();
         let ast::ClassBody::Long(l) = &def.body else {

@@ -8,6 +8,9 @@ use crate::flat::{self, Expr, Origin, Value, WhenAction};
 use super::expr::show_dims;
 use super::{unsupported, Flattener, InstanceId, Scope};
 
+/// A target element of a tuple of outputs, its value, and where the target is written.
+type TuplePair = (Expr, Expr, Span);
+
 type Iters = [(String, Value)];
 
 /// Which kind of equation section is being translated.
@@ -239,7 +242,7 @@ impl<'a> Flattener<'a> {
         }
     }
 
-    /// `(a, b) = f(x)`: one equation per output.
+    /// `(a, b) = f(x)`: one equation per output element.
     fn tuple_equation(
         &mut self,
         targets: &[Option<ast::Expr>],
@@ -249,14 +252,36 @@ impl<'a> Flattener<'a> {
         span: Span,
         out: &mut Vec<flat::Equation>,
     ) -> Result<(), Diagnostic> {
-        let ExprKind::Call { func, args } = &rhs.kind else {
+        let (pairs, _) = self.tuple_pairs(targets, rhs, scope, iters, span, "=")?;
+        for (lhs, rhs, _) in pairs {
+            out.push(flat::Equation::Equal {
+                lhs,
+                rhs,
+                origin: self.origin(span, scope),
+            });
+        }
+        Ok(())
+    }
+
+    /// The (target element, output element, target span) pairs of `(a, b) = f(x)` or
+    /// `(a, b) := f(x)`, with the call's scalar arguments.
+    fn tuple_pairs(
+        &mut self,
+        targets: &[Option<ast::Expr>],
+        value: &ast::Expr,
+        scope: Scope,
+        iters: &Iters,
+        span: Span,
+        operator: &str,
+    ) -> Result<(Vec<TuplePair>, Vec<Expr>), Diagnostic> {
+        let ExprKind::Call { func, args } = &value.kind else {
             return Err(Diagnostic::new(
                 Code::InvalidUse,
-                "a parenthesised list on the left needs a function call on the right",
+                format!("a parenthesised list on the left of `{operator}` needs a function call on the right"),
             )
             .at(span));
         };
-        let call = self.user_call(func, args, scope, iters, rhs.span)?;
+        let call = self.user_call(func, args, scope, iters, value.span)?;
         let n_out = call.outputs.len();
         if targets.len() > n_out {
             return Err(Diagnostic::new(
@@ -268,6 +293,7 @@ impl<'a> Flattener<'a> {
             )
             .at(span));
         }
+        let mut pairs = Vec::new();
         for (k, t) in targets.iter().enumerate() {
             let Some(t) = t else { continue };
             let l = self.translate(t, scope, iters)?;
@@ -285,14 +311,10 @@ impl<'a> Flattener<'a> {
                 .at(t.span));
             }
             for (lhs, rhs) in l.into_elements().into_iter().zip(r.into_elements()) {
-                out.push(flat::Equation::Equal {
-                    lhs,
-                    rhs,
-                    origin: self.origin(span, scope),
-                });
+                pairs.push((lhs, rhs, t.span));
             }
         }
-        Ok(())
+        Ok((pairs, call.args))
     }
 
     /// A function called as a statement: the MSL's error reporting (`ModelicaError`, as
@@ -355,69 +377,34 @@ impl<'a> Flattener<'a> {
         span: Span,
         out: &mut Vec<flat::Statement>,
     ) -> Result<(), Diagnostic> {
-        let ExprKind::Call { func, args } = &value.kind else {
-            return Err(Diagnostic::new(
-                Code::InvalidUse,
-                "a parenthesised list on the left of `:=` needs a function call on the right",
-            )
-            .at(span));
-        };
-        let call = self.user_call(func, args, scope, iters, value.span)?;
-        let n_out = call.outputs.len();
-        if targets.len() > n_out {
-            return Err(Diagnostic::new(
-                Code::BadArguments,
-                format!(
-                    "the function has {n_out} output(s) but {} targets are given",
-                    targets.len()
-                ),
-            )
-            .at(span));
-        }
+        let (pairs, args) = self.tuple_pairs(targets, value, scope, iters, span, ":=")?;
         let mut read = std::collections::HashSet::new();
-        for a in &call.args {
+        for a in &args {
             a.visit_vars(&mut |v, _| {
                 read.insert(v);
             });
         }
-        for (k, t) in targets.iter().enumerate() {
-            let Some(t) = t else { continue };
-            let l = self.translate(t, scope, iters)?;
-            let Some(r) = call.output(k) else { continue };
-            if l.dims() != r.dims() {
+        for (lhs, rhs, at) in pairs {
+            let Expr::Var(var) = lhs else {
                 return Err(Diagnostic::new(
-                    Code::TypeMismatch,
-                    format!(
-                        "output {} of the function has sizes {}, but its target has {}",
-                        k + 1,
-                        super::expr::show_dims(&r.dims()),
-                        super::expr::show_dims(&l.dims())
-                    ),
+                    Code::InvalidUse,
+                    "each target of `:=` must be a variable",
                 )
-                .at(t.span));
+                .at(at));
+            };
+            if read.contains(&var) {
+                return Err(unsupported(
+                    "a multiple-output assignment whose target is also an argument of the call",
+                    at,
+                )
+                .with_help("assign the outputs to new variables first"));
             }
-            for (lhs, rhs) in l.into_elements().into_iter().zip(r.into_elements()) {
-                let Expr::Var(var) = lhs else {
-                    return Err(Diagnostic::new(
-                        Code::InvalidUse,
-                        "each target of `:=` must be a variable",
-                    )
-                    .at(t.span));
-                };
-                if read.contains(&var) {
-                    return Err(unsupported(
-                        "a multiple-output assignment whose target is also an argument of the call",
-                        t.span,
-                    )
-                    .with_help("assign the outputs to new variables first"));
-                }
-                self.check_assign_type(var, &rhs, span)?;
-                out.push(flat::Statement::Assign {
-                    var,
-                    value: rhs,
-                    origin: self.origin(span, scope),
-                });
-            }
+            self.check_assign_type(var, &rhs, span)?;
+            out.push(flat::Statement::Assign {
+                var,
+                value: rhs,
+                origin: self.origin(span, scope),
+            });
         }
         Ok(())
     }

@@ -72,11 +72,7 @@ impl<'a> Flattener<'a> {
         iters: &Iters,
         span: Span,
     ) -> Result<UserCall, Diagnostic> {
-        let name = ast::Name {
-            global: func.global,
-            parts: func.parts.iter().map(|p| p.ident.clone()).collect(),
-            span: func.span,
-        };
+        let name = function_name(func);
         let class = self.lookup_class_scoped(scope, &name).map_err(|d| {
             let mut d = d.at(func.span);
             d.message = format!("unknown function `{}`", name.dotted());
@@ -647,5 +643,14 @@ fn referenced_names(e: &ast::Expr, out: &mut Vec<String>) {
         }
         K::Array(items) => items.iter().for_each(|i| referenced_names(i, out)),
         _ => {}
+    }
+}
+
+/// The class name a call names (`Modelica.Math.sin` in `Modelica.Math.sin(x)`).
+pub(crate) fn function_name(func: &ast::ComponentRef) -> ast::Name {
+    ast::Name {
+        global: func.global,
+        parts: func.parts.iter().map(|p| p.ident.clone()).collect(),
+        span: func.span,
     }
 }
