@@ -424,6 +424,7 @@ impl<'a> Flattener<'a> {
         for (c, body) in branches {
             let cv = self.translate(c, scope, iters)?;
             let cond = self.expect_scalar(&cv, "an `if` condition", c.span)?;
+            self.expect_boolean(&cond, "an `if` condition", c.span)?;
             match self.eval_flat(&cond) {
                 Ok(Value::Bool(true)) if dynamic.is_empty() => {
                     for e in body {
@@ -821,6 +822,7 @@ impl<'a> Flattener<'a> {
                 for (c, body) in branches {
                     let cv = self.translate(c, scope, iters)?;
                     let cond = self.expect_scalar(&cv, "an `if` condition", c.span)?;
+                    self.expect_boolean(&cond, "an `if` condition", c.span)?;
                     // In a function, a condition on constants and on inputs the instance was
                     // made for (`order == 4`) is decided here: the other branches may index
                     // arrays that this instance sizes smaller.

@@ -146,6 +146,7 @@ impl<'a> Flattener<'a> {
                 for (c_ast, v) in branches {
                     let c = self.translate(c_ast, scope, iters)?;
                     let c = self.expect_scalar(&c, "an `if` condition", span)?;
+                    self.expect_boolean(&c, "an `if` condition", c_ast.span)?;
                     // A condition known now selects its branch at once.
                     match self.eval_flat(&c) {
                         Ok(Value::Bool(true)) if conds.is_empty() => {
@@ -249,6 +250,34 @@ impl<'a> Flattener<'a> {
                 .at(span));
             }
         })
+    }
+
+    /// A condition (`if`, `while`) must be Boolean: `if i then` with an Integer is an
+    /// error (spec 11.2.6), not a comparison with zero.
+    pub(crate) fn expect_boolean(
+        &self,
+        e: &Expr,
+        what: &str,
+        span: Span,
+    ) -> Result<(), Diagnostic> {
+        let ty = self.type_of(e);
+        if ty == crate::flat::ScalarType::Boolean {
+            return Ok(());
+        }
+        Err(Diagnostic::new(
+            Code::TypeMismatch,
+            format!(
+                "{what} must be a Boolean, but this is {} {}",
+                if ty.keyword().starts_with(['I', 'E']) {
+                    "an"
+                } else {
+                    "a"
+                },
+                ty.keyword()
+            ),
+        )
+        .at(span)
+        .with_help("compare it: e.g. `if i <> 0 then`"))
     }
 
     pub(crate) fn expect_scalar(
@@ -380,6 +409,17 @@ impl<'a> Flattener<'a> {
             }
             _ => {
                 let v = self.translate(range, scope, iters)?;
+                if let Val::S(_) = v {
+                    return Err(Diagnostic::new(
+                        Code::TypeMismatch,
+                        format!(
+                            "the range of `{}` is a scalar; a `for` range is a vector (spec 11.2.2)",
+                            first.name.name
+                        ),
+                    )
+                    .at(range.span)
+                    .with_help("write a range such as `1:n` or a vector such as `{1, 2}`"));
+                }
                 v.into_elements()
                     .iter()
                     .map(|e| {
