@@ -604,46 +604,12 @@ fn sizing_inputs(def: &ast::ClassDef) -> (Vec<String>, Vec<String>) {
 
 /// First identifiers of the component references in `e` (`n` in `2*n + size(x, 1)`).
 fn referenced_names(e: &ast::Expr, out: &mut Vec<String>) {
-    use ast::ExprKind as K;
-    match &e.kind {
-        K::Ref(r) => {
-            if let Some(p) = r.parts.first() {
-                out.push(p.ident.name.clone());
-            }
-        }
-        K::Call { args, .. } => {
-            for a in &args.positional {
-                referenced_names(a, out);
-            }
-            for a in &args.named {
-                referenced_names(&a.value, out);
-            }
-        }
-        K::Binary { lhs, rhs, .. } => {
-            referenced_names(lhs, out);
-            referenced_names(rhs, out);
-        }
-        K::Unary { operand, .. } => referenced_names(operand, out),
-        K::If {
-            branches,
-            otherwise,
-        } => {
-            for (c, v) in branches {
-                referenced_names(c, out);
-                referenced_names(v, out);
-            }
-            referenced_names(otherwise, out);
-        }
-        K::Range { start, step, stop } => {
-            referenced_names(start, out);
-            if let Some(s) = step {
-                referenced_names(s, out);
-            }
-            referenced_names(stop, out);
-        }
-        K::Array(items) => items.iter().for_each(|i| referenced_names(i, out)),
-        _ => {}
-    }
+    let mut refs = Vec::new();
+    super::implicit_range::expr_refs(e, &mut refs);
+    out.extend(
+        refs.iter()
+            .filter_map(|r| r.parts.first().map(|p| p.ident.name.clone())),
+    );
 }
 
 /// The class name a call names (`Modelica.Math.sin` in `Modelica.Math.sin(x)`).

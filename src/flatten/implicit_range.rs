@@ -160,7 +160,8 @@ fn args_refs<'a>(args: &'a FunctionArgs, out: &mut Vec<&'a ComponentRef>) {
     args.named.iter().for_each(|a| expr_refs(&a.value, out));
 }
 
-fn expr_refs<'a>(e: &'a Expr, out: &mut Vec<&'a ComponentRef>) {
+/// Every component reference in `e`, subscripts included.
+pub(crate) fn expr_refs<'a>(e: &'a Expr, out: &mut Vec<&'a ComponentRef>) {
     match &e.kind {
         ExprKind::Ref(r) => {
             out.push(r);
